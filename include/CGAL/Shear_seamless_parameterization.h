@@ -1,0 +1,26 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H
+
+/// \file Shear_seamless_parameterization.h
+/// The umbrella header: includes every public header of the package.
+
+#include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/check_input.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
+#include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
+#include <CGAL/Shear_seamless_parameterization/distortion.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Energy_element.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Frame_alignment_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Scaled_jacobian_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H

@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_ENERGY_ELEMENT_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_ENERGY_ELEMENT_H
+
+#include <CGAL/Shear_seamless_parameterization/internal/jacobian_invariants.h>
+#include <CGAL/Shear_seamless_parameterization/internal/psd_projection.h>
+
+#include <Eigen/Dense>
+
+#include <limits>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// tells on which mesh element an energy is defined.
+enum class Element_kind
+{
+  Face,  ///< a function of the Jacobian `J` of one face (4 variables: `vec(J)`)
+  Hinge  ///< a function of the Jacobians of the two faces of an interior edge (8 variables)
+};
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// per-face data an energy may need besides the Jacobian.
+struct Face_data
+{
+  /// the target frame `A` of the face (frame alignment, eq. 6), in the face's local basis;
+  /// it must be invertible. The identity by default.
+  Eigen::Matrix2d frame = Eigen::Matrix2d::Identity();
+};
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// per-hinge data of the smoothness energy (paper, Appendix C): the second face's Jacobian `J2`
+/// is brought into the first face's frame as `R_m^T J2 R_kappa^T`.
+struct Hinge_data
+{
+  /// the connection: rotates vectors of the first face's local basis into the second face's one
+  Eigen::Matrix2d R_kappa = Eigen::Matrix2d::Identity();
+  /// the matching: rotation by a multiple of 90 degrees in the UV plane (period jump)
+  Eigen::Matrix2d R_m = Eigen::Matrix2d::Identity();
+};
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// returns the rotation by `quarter_turns` times 90 degrees, exactly (no trigonometry).
+inline Eigen::Matrix2d quarter_turn_rotation(int quarter_turns)
+{
+  const int r = ((quarter_turns % 4) + 4) % 4;
+  const double c[4] = {1., 0., -1., 0.};
+  const double s[4] = {0., 1., 0., -1.};
+  Eigen::Matrix2d R;
+  R << c[r], -s[r], s[r], c[r];
+  return R;
+}
+
+namespace internal {
+
+// Shared plumbing of the energy policies: value() and projected_hessian() from evaluate().
+// Derived::evaluate(input, data, gradient*, hessian*) returns the value; it returns +infinity
+// and leaves zero derivatives where the energy is not defined (never NaN).
+template <class Derived, int N, class Input, class Data>
+class Energy_base
+{
+public:
+  static constexpr int dimension = N;
+  using Gradient = Eigen::Matrix<double, N, 1>;
+  using Hessian = Eigen::Matrix<double, N, N>;
+  using Element_data = Data;
+
+  double value(const Input& x, const Data& data = Data()) const
+  {
+    return static_cast<const Derived&>(*this).evaluate(x, data, nullptr, nullptr);
+  }
+
+  Gradient gradient(const Input& x, const Data& data = Data()) const
+  {
+    Gradient g;
+    static_cast<const Derived&>(*this).evaluate(x, data, &g, nullptr);
+    return g;
+  }
+
+  Hessian hessian(const Input& x, const Data& data = Data()) const
+  {
+    Gradient g;
+    Hessian H;
+    static_cast<const Derived&>(*this).evaluate(x, data, &g, &H);
+    return H;
+  }
+
+  Hessian projected_hessian(const Input& x, const Data& data = Data()) const
+  {
+    return project_to_psd<N>(hessian(x, data));
+  }
+
+protected:
+  static double infinite(Gradient* g, Hessian* H)
+  {
+    if(g != nullptr) g->setZero();
+    if(H != nullptr) H->setZero();
+    return std::numeric_limits<double>::infinity();
+  }
+};
+
+template <class Derived>
+using Face_energy_base = Energy_base<Derived, 4, Eigen::Matrix2d, Face_data>;
+
+} // namespace internal
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// the two Jacobians of a hinge (the faces of an interior edge), each in its own face's basis.
+struct Jacobian_pair
+{
+  Eigen::Matrix2d J1 = Eigen::Matrix2d::Identity(); ///< Jacobian of the first face
+  Eigen::Matrix2d J2 = Eigen::Matrix2d::Identity(); ///< Jacobian of the second face
+};
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_ENERGY_ELEMENT_H

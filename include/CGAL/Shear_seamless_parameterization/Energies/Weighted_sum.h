@@ -1,0 +1,147 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_WEIGHTED_SUM_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_WEIGHTED_SUM_H
+
+#include <CGAL/Shear_seamless_parameterization/Energies/Energy_element.h>
+
+#include <array>
+#include <limits>
+#include <tuple>
+#include <utility>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// A weighted combination of energy policies, e.g. `10 * shear + iso` as
+/// `Weighted_sum<Shear_energy, Symmetric_Dirichlet_energy>({10., 1.})`.
+///
+/// The terms are a compile-time list, the weights run-time values, so the optimizer is one
+/// template instantiation per combination. Face terms are summed per face and hinge terms per
+/// hinge; the sum (not each term) is projected to PSD, which keeps the projected Hessian as
+/// close to the exact one as the projection allows. A term of weight 0 is not evaluated.
+///
+/// \tparam Energies models of `SeamlessEnergy`
+/// \cgalModels `SeamlessEnergy` (for each element kind it has terms of)
+template <class... Energies>
+class Weighted_sum
+{
+public:
+  /// number of terms
+  static constexpr std::size_t size = sizeof...(Energies);
+  /// whether some term is a face energy
+  static constexpr bool has_face_terms = ((Energies::kind == Element_kind::Face) || ...);
+  /// whether some term is a hinge energy
+  static constexpr bool has_hinge_terms = ((Energies::kind == Element_kind::Hinge) || ...);
+
+  /// gradient of the face terms with respect to `vec(J)`
+  using Face_gradient = Eigen::Matrix<double, 4, 1>;
+  /// Hessian of the face terms
+  using Face_hessian = Eigen::Matrix<double, 4, 4>;
+  /// gradient of the hinge terms with respect to `(vec(J1), vec(J2))`
+  using Hinge_gradient = Eigen::Matrix<double, 8, 1>;
+  /// Hessian of the hinge terms
+  using Hinge_hessian = Eigen::Matrix<double, 8, 8>;
+
+  /// creates the sum with the given weights (one per term) and default-constructed energies
+  explicit Weighted_sum(const std::array<double, size>& weights)
+    : m_weights(weights)
+  {}
+
+  /// creates the sum with the given weights (one per term) and energy objects
+  Weighted_sum(const std::array<double, size>& weights, Energies... energies)
+    : m_weights(weights), m_energies(std::move(energies)...)
+  {}
+
+  /// creates the sum with all weights equal to 1
+  Weighted_sum() { m_weights.fill(1.); }
+
+  /// returns the weights
+  const std::array<double, size>& weights() const { return m_weights; }
+  /// sets the weight of term `i`
+  void set_weight(std::size_t i, double w) { m_weights[i] = w; }
+  /// returns term `I`
+  template <std::size_t I>
+  const auto& term() const { return std::get<I>(m_energies); }
+
+  /// returns the weighted sum of the face terms at `J`, adding their weighted gradients and
+  /// (exact) Hessians into the outputs where the pointers are not null (they are set, not accumulated).
+  double evaluate_face(const Eigen::Matrix2d& J, const Face_data& data,
+                       Face_gradient* gradient, Face_hessian* hessian) const
+  {
+    return evaluate_kind<Element_kind::Face>(J, data, gradient, hessian,
+                                             std::index_sequence_for<Energies...>());
+  }
+
+  /// same for the hinge terms
+  double evaluate_hinge(const Jacobian_pair& x, const Hinge_data& data,
+                        Hinge_gradient* gradient, Hinge_hessian* hessian) const
+  {
+    return evaluate_kind<Element_kind::Hinge>(x, data, gradient, hessian,
+                                              std::index_sequence_for<Energies...>());
+  }
+
+  /// returns the PSD projection of the face terms' Hessian at `J`
+  Face_hessian projected_face_hessian(const Eigen::Matrix2d& J, const Face_data& data) const
+  {
+    Face_gradient g;
+    Face_hessian H;
+    evaluate_face(J, data, &g, &H);
+    return internal::project_to_psd<4>(H);
+  }
+
+  /// returns the PSD projection of the hinge terms' Hessian
+  Hinge_hessian projected_hinge_hessian(const Jacobian_pair& x, const Hinge_data& data) const
+  {
+    Hinge_gradient g;
+    Hinge_hessian H;
+    evaluate_hinge(x, data, &g, &H);
+    return internal::project_to_psd<8>(H);
+  }
+
+private:
+  template <Element_kind K, class Input, class Data, class G, class H, std::size_t... I>
+  double evaluate_kind(const Input& x, const Data& data, G* gradient, H* hessian,
+                       std::index_sequence<I...>) const
+  {
+    if(gradient != nullptr) gradient->setZero();
+    if(hessian != nullptr) hessian->setZero();
+    double value = 0.;
+    (add_term<K, I>(x, data, gradient, hessian, value), ...);
+    return value;
+  }
+
+  template <Element_kind K, std::size_t I, class Input, class Data, class G, class H>
+  void add_term(const Input& x, const Data& data, G* gradient, H* hessian, double& value) const
+  {
+    using E = std::tuple_element_t<I, std::tuple<Energies...>>;
+    if constexpr(E::kind == K)
+    {
+      const double w = m_weights[I];
+      if(w == 0.) return;
+      G g;
+      H h;
+      const double e = std::get<I>(m_energies).evaluate(x, data, gradient ? &g : nullptr,
+                                                        hessian ? &h : nullptr);
+      if(!(e < std::numeric_limits<double>::infinity()))
+      {
+        value = std::numeric_limits<double>::infinity();
+        return;
+      }
+      value += w * e;
+      if(gradient != nullptr) *gradient += w * g;
+      if(hessian != nullptr) *hessian += w * h;
+    }
+  }
+
+  std::array<double, size> m_weights;
+  std::tuple<Energies...> m_energies;
+};
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_ENERGIES_WEIGHTED_SUM_H

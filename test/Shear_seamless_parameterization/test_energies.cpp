@@ -1,0 +1,607 @@
+// Energies, their derivatives, the chain rule J = Q P^-1, and the distortion measures.
+
+#include <CGAL/Shear_seamless_parameterization/Energies/Frame_alignment_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Scaled_jacobian_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
+#include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
+#include <CGAL/Shear_seamless_parameterization/distortion.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace SSP = CGAL::Shear_seamless_parameterization;
+using Eigen::Matrix2d;
+using Eigen::Matrix4d;
+using Eigen::Vector4d;
+typedef Eigen::Matrix<double, 6, 1> Vector6d;
+typedef Eigen::Matrix<double, 6, 6> Matrix6d;
+typedef Eigen::Matrix<double, 8, 1> Vector8d;
+typedef Eigen::Matrix<double, 8, 8> Matrix8d;
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+Matrix2d rotation(double radians)
+{
+  Matrix2d R;
+  R << std::cos(radians), -std::sin(radians), std::sin(radians), std::cos(radians);
+  return R;
+}
+
+Matrix2d diag(double a, double b)
+{
+  Matrix2d D = Matrix2d::Zero();
+  D(0, 0) = a;
+  D(1, 1) = b;
+  return D;
+}
+
+// Random well-conditioned Jacobian: R(a) diag(s1, s2) R(b), singular values in [0.5, 2].
+Matrix2d random_jacobian(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> angle(-kPi, kPi), scale(0.5, 2.0);
+  return rotation(angle(rng)) * diag(scale(rng), scale(rng)) * rotation(angle(rng));
+}
+
+double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+{
+  return (a - b).norm() / (std::max)(1.0, b.norm());
+}
+
+// Central finite differences of value (for the gradient) and of the analytic gradient (for
+// the Hessian), on the vector of variables x; `eval(x, g, H)` returns the value.
+template <int N, class Eval>
+void finite_differences(const Eval& eval, const Eigen::Matrix<double, N, 1>& x,
+                        Eigen::Matrix<double, N, 1>& g_fd, Eigen::Matrix<double, N, N>& H_fd)
+{
+  const double h = 1e-5;
+  for(int i = 0; i < N; ++i)
+  {
+    Eigen::Matrix<double, N, 1> xp = x, xm = x, gp, gm;
+    xp[i] += h;
+    xm[i] -= h;
+    const double fp = eval(xp, &gp, nullptr), fm = eval(xm, &gm, nullptr);
+    g_fd[i] = (fp - fm) / (2 * h);
+    H_fd.col(i) = (gp - gm) / (2 * h);
+  }
+}
+
+template <class Energy>
+struct Face_energy_test : public ::testing::Test {};
+
+typedef ::testing::Types<SSP::Symmetric_Dirichlet_energy, SSP::MIPS_energy, SSP::Shear_energy,
+                         SSP::Frame_alignment_energy, SSP::Scaled_jacobian_energy>
+    Face_energies;
+TYPED_TEST_SUITE(Face_energy_test, Face_energies);
+
+SSP::Face_data random_frame(std::mt19937& rng)
+{
+  SSP::Face_data d;
+  std::uniform_real_distribution<double> angle(-kPi, kPi), scale(0.7, 1.5);
+  const double s = scale(rng);
+  d.frame = s * rotation(angle(rng));
+  return d;
+}
+
+} // namespace
+
+TYPED_TEST(Face_energy_test, derivatives_match_finite_differences)
+{
+  std::mt19937 rng(7);
+  const TypeParam energy;
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    const Matrix2d J = random_jacobian(rng);
+    const SSP::Face_data data = random_frame(rng);
+    auto eval = [&](const Vector4d& v, Vector4d* g, Matrix4d* H) {
+      return energy.evaluate(SSP::internal::unvec(v), data, g, H);
+    };
+    Vector4d g, g_fd;
+    Matrix4d H, H_fd;
+    const double e = eval(SSP::internal::vec(J), &g, &H);
+    ASSERT_TRUE(std::isfinite(e));
+    finite_differences<4>(eval, SSP::internal::vec(J), g_fd, H_fd);
+    EXPECT_LE(relative_error(g, g_fd), 1e-6) << "trial " << trial << "\n" << J;
+    EXPECT_LE(relative_error(H, H_fd), 1e-6) << "trial " << trial << "\n" << J;
+    EXPECT_LE((H - H.transpose()).norm(), 1e-12 * (1 + H.norm()));
+  }
+}
+
+TYPED_TEST(Face_energy_test, projected_hessian_is_psd_and_exact_where_psd)
+{
+  std::mt19937 rng(11);
+  const TypeParam energy;
+  int psd_cases = 0, indefinite_cases = 0;
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    const Matrix2d J = random_jacobian(rng);
+    const SSP::Face_data data = random_frame(rng);
+    const Matrix4d H = energy.hessian(J, data);
+    const Matrix4d P = energy.projected_hessian(J, data);
+    const double min_exact = Eigen::SelfAdjointEigenSolver<Matrix4d>(H).eigenvalues().minCoeff();
+    const double min_projected = Eigen::SelfAdjointEigenSolver<Matrix4d>(P).eigenvalues().minCoeff();
+    EXPECT_GE(min_projected, -1e-10 * (1 + H.norm()));
+    if(min_exact >= 0.)
+    {
+      ++psd_cases;
+      EXPECT_EQ((P - H).norm(), 0.);
+    }
+    else
+    {
+      ++indefinite_cases;
+      // the projection changes only the negative part: P - H is PSD
+      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix4d>(P - H).eigenvalues().minCoeff(),
+                -1e-10 * (1 + H.norm()));
+    }
+  }
+  EXPECT_EQ(psd_cases + indefinite_cases, 200);
+}
+
+TYPED_TEST(Face_energy_test, never_nan_on_degenerate_or_inverted_jacobians)
+{
+  const TypeParam energy;
+  const Matrix2d cases[] = {Matrix2d::Zero(), diag(1, 0), diag(1, -1), diag(-2, 3),
+                            (Matrix2d() << 1, 2, 2, 4).finished()};
+  for(const Matrix2d& J : cases)
+  {
+    Vector4d g;
+    Matrix4d H;
+    const double e = energy.evaluate(J, SSP::Face_data(), &g, &H);
+    EXPECT_FALSE(std::isnan(e)) << J;
+    EXPECT_TRUE(g.allFinite()) << J;
+    EXPECT_TRUE(H.allFinite()) << J;
+  }
+}
+
+TEST(Energies, barrier_energies_are_infinite_for_non_positive_determinant)
+{
+  const Matrix2d flat = (Matrix2d() << 1, 2, 2, 4).finished();  // det 0, rows non-zero
+  for(const Matrix2d& J : {flat, Matrix2d(diag(1, -1)), Matrix2d(diag(-2, 3)), Matrix2d(Matrix2d::Zero())})
+  {
+    EXPECT_EQ(SSP::Symmetric_Dirichlet_energy().value(J), HUGE_VAL);
+    EXPECT_EQ(SSP::MIPS_energy().value(J), HUGE_VAL);
+    EXPECT_EQ(SSP::Frame_alignment_energy().value(J), HUGE_VAL);
+    SSP::Jacobian_pair p;
+    p.J1 = Matrix2d::Identity();
+    p.J2 = J;
+    EXPECT_EQ(SSP::Smoothness_energy().value(p), HUGE_VAL);
+    std::swap(p.J1, p.J2);
+    EXPECT_EQ(SSP::Smoothness_energy().value(p), HUGE_VAL);
+  }
+  // shear does not divide by det J: the parallel-rows Jacobian is maximal shear (cos^2 = 1)
+  EXPECT_NEAR(SSP::Shear_energy().value(flat), 1.0, 1e-15);
+  EXPECT_EQ(SSP::Shear_energy().value(Matrix2d::Zero()), HUGE_VAL);
+}
+
+TEST(Energies, known_minima)
+{
+  const Matrix2d R = rotation(0.3);
+  EXPECT_NEAR(SSP::Symmetric_Dirichlet_energy().value(R), 4.0, 1e-14);
+  EXPECT_NEAR(SSP::MIPS_energy().value(2.5 * R), 2.0, 1e-14);
+  EXPECT_NEAR(SSP::Shear_energy().value(diag(1, 3) * R), 0.0, 1e-15);
+  SSP::Face_data d;
+  d.frame = 1.3 * R;
+  EXPECT_NEAR(SSP::Frame_alignment_energy().value(1.3 * R, d), 0.0, 1e-14);
+  EXPECT_NEAR(SSP::Scaled_jacobian_energy().value(diag(2, 5) * R), 0.0, 1e-15);
+  // symmetric Dirichlet of diag(s1, s2) is s1^2 + 1/s1^2 + s2^2 + 1/s2^2 (eq. 3)
+  EXPECT_NEAR(SSP::Symmetric_Dirichlet_energy().value(diag(2, 0.5)), 4 + 0.25 + 0.25 + 4, 1e-13);
+  EXPECT_NEAR(SSP::MIPS_energy().value(diag(3, 1)), 3 + 1. / 3, 1e-14);
+}
+
+TEST(Energies, shear_equals_one_minus_squared_scaled_jacobian)
+{
+  std::mt19937 rng(3);
+  for(int trial = 0; trial < 100; ++trial)
+  {
+    const Matrix2d J = random_jacobian(rng);
+    // scaled Jacobian of the pulled-back UV axes (eq. 9), from J^-1 directly
+    const Matrix2d Ji = J.inverse();
+    const double s = Ji.determinant() / (Ji.col(0).norm() * Ji.col(1).norm());
+    EXPECT_NEAR(SSP::Shear_energy().value(J), 1 - s * s, 1e-12);
+    EXPECT_NEAR(SSP::Scaled_jacobian_energy().value(J), (1 - s) * (1 - s), 1e-12);
+    // and E_shear is cos^2 of the angle between the columns of J^-1 (eq. 7, 8)
+    const double c = Ji.col(0).dot(Ji.col(1)) / (Ji.col(0).norm() * Ji.col(1).norm());
+    EXPECT_NEAR(SSP::Shear_energy().value(J), c * c, 1e-12);
+    // theta from the same angle
+    EXPECT_NEAR(SSP::shear_distortion(J), std::abs(90 - std::acos(c) * 180 / kPi), 1e-9);
+  }
+}
+
+TEST(Energies, invariances)
+{
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 50; ++trial)
+  {
+    Matrix2d J = random_jacobian(rng);
+    if(SSP::Shear_energy().value(J) < 1e-3) J = rotation(0.4) * diag(1, 2);  // want visible shear
+    const double s = 3.7;
+    const Matrix2d R = rotation(0.9);
+    EXPECT_NEAR(SSP::Shear_energy().value(s * J), SSP::Shear_energy().value(J), 1e-12);
+    EXPECT_NEAR(SSP::MIPS_energy().value(s * J), SSP::MIPS_energy().value(J), 1e-12);
+    EXPECT_NEAR(SSP::Scaled_jacobian_energy().value(s * J), SSP::Scaled_jacobian_energy().value(J), 1e-12);
+    EXPECT_GT(std::abs(SSP::Symmetric_Dirichlet_energy().value(s * J) -
+                       SSP::Symmetric_Dirichlet_energy().value(J)), 1e-3);
+    // rotation on the right (of the surface basis) does not change the shear...
+    EXPECT_NEAR(SSP::Shear_energy().value(J * R), SSP::Shear_energy().value(J), 1e-12);
+    // ...while iso and MIPS are invariant to both sides
+    EXPECT_NEAR(SSP::Symmetric_Dirichlet_energy().value(R * J * R.transpose()),
+                SSP::Symmetric_Dirichlet_energy().value(J), 1e-11);
+    EXPECT_NEAR(SSP::MIPS_energy().value(R * J), SSP::MIPS_energy().value(J), 1e-12);
+  }
+  // ...but a rotation on the left (of the UV plane) does: diag(1,2) has none, R(45) diag(1,2) a lot
+  EXPECT_NEAR(SSP::Shear_energy().value(diag(1, 2)), 0, 1e-15);
+  EXPECT_GT(SSP::Shear_energy().value(rotation(kPi / 4) * diag(1, 2)), 0.3);
+
+  // smoothness: scale invariant, zero when the transported Jacobians agree
+  SSP::Hinge_data h;
+  h.R_kappa = rotation(0.7);
+  h.R_m = SSP::quarter_turn_rotation(3);
+  SSP::Jacobian_pair p;
+  p.J2 = random_jacobian(rng);
+  p.J1 = h.R_m.transpose() * p.J2 * h.R_kappa.transpose();
+  EXPECT_NEAR(SSP::Smoothness_energy().value(p, h), 0, 1e-14);
+  p.J1 = random_jacobian(rng);
+  SSP::Jacobian_pair q = p;
+  q.J1 *= 2.5;
+  q.J2 *= 2.5;
+  EXPECT_GT(SSP::Smoothness_energy().value(p, h), 1e-3);
+  EXPECT_NEAR(SSP::Smoothness_energy().value(q, h), SSP::Smoothness_energy().value(p, h), 1e-12);
+}
+
+TEST(Energies, quarter_turn_rotations_are_exact)
+{
+  EXPECT_EQ(SSP::quarter_turn_rotation(0), Matrix2d::Identity());
+  EXPECT_EQ(SSP::quarter_turn_rotation(1), (Matrix2d() << 0, -1, 1, 0).finished());
+  EXPECT_EQ(SSP::quarter_turn_rotation(2), Matrix2d(-Matrix2d::Identity()));
+  EXPECT_EQ(SSP::quarter_turn_rotation(-1), SSP::quarter_turn_rotation(3));
+  EXPECT_EQ(SSP::quarter_turn_rotation(5), SSP::quarter_turn_rotation(1));
+}
+
+TEST(Smoothness_energy, derivatives_match_finite_differences_and_projection_is_psd)
+{
+  std::mt19937 rng(13);
+  const SSP::Smoothness_energy energy;
+  std::uniform_int_distribution<int> turns(0, 3);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    SSP::Hinge_data h;
+    h.R_kappa = rotation(angle(rng));
+    h.R_m = SSP::quarter_turn_rotation(turns(rng));
+    SSP::Jacobian_pair p;
+    p.J1 = random_jacobian(rng);
+    p.J2 = random_jacobian(rng);
+    auto eval = [&](const Vector8d& v, Vector8d* g, Matrix8d* H) {
+      SSP::Jacobian_pair x;
+      x.J1 = SSP::internal::unvec(v.head<4>());
+      x.J2 = SSP::internal::unvec(v.tail<4>());
+      return energy.evaluate(x, h, g, H);
+    };
+    Vector8d x, g, g_fd;
+    x << SSP::internal::vec(p.J1), SSP::internal::vec(p.J2);
+    Matrix8d H, H_fd;
+    eval(x, &g, &H);
+    finite_differences<8>(eval, x, g_fd, H_fd);
+    EXPECT_LE(relative_error(g, g_fd), 1e-6);
+    EXPECT_LE(relative_error(H, H_fd), 1e-6);
+    const Matrix8d P = energy.projected_hessian(p, h);
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix8d>(P).eigenvalues().minCoeff(), -1e-10 * (1 + H.norm()));
+    if(Eigen::SelfAdjointEigenSolver<Matrix8d>(H).eigenvalues().minCoeff() >= 0)
+      EXPECT_EQ((P - H).norm(), 0.);
+  }
+}
+
+TEST(Weighted_sum, combines_values_gradients_and_hessians)
+{
+  std::mt19937 rng(17);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy, SSP::Smoothness_energy> Sum;
+  static_assert(Sum::has_face_terms && Sum::has_hinge_terms, "both kinds");
+  const Sum sum({10., 1., 0.5});
+  for(int trial = 0; trial < 20; ++trial)
+  {
+    const Matrix2d J = random_jacobian(rng);
+    Vector4d g;
+    Matrix4d H;
+    const double e = sum.evaluate_face(J, SSP::Face_data(), &g, &H);
+    EXPECT_NEAR(e, 10 * SSP::Shear_energy().value(J) + SSP::Symmetric_Dirichlet_energy().value(J), 1e-12);
+    EXPECT_LE(relative_error(g, 10 * SSP::Shear_energy().gradient(J) + SSP::Symmetric_Dirichlet_energy().gradient(J)), 1e-14);
+    EXPECT_LE(relative_error(H, 10 * SSP::Shear_energy().hessian(J) + SSP::Symmetric_Dirichlet_energy().hessian(J)), 1e-14);
+    const Matrix4d P = sum.projected_face_hessian(J, SSP::Face_data());
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix4d>(P).eigenvalues().minCoeff(), -1e-10 * (1 + H.norm()));
+    SSP::Jacobian_pair p;
+    p.J1 = J;
+    p.J2 = random_jacobian(rng);
+    EXPECT_NEAR(sum.evaluate_hinge(p, SSP::Hinge_data(), nullptr, nullptr),
+                0.5 * SSP::Smoothness_energy().value(p), 1e-12);
+  }
+  EXPECT_EQ(sum.evaluate_face(diag(1, -1), SSP::Face_data(), nullptr, nullptr), HUGE_VAL);
+  // a zero weight switches the term off (no infinity from it)
+  Sum shear_only({1., 0., 0.});
+  EXPECT_NEAR(shear_only.evaluate_face(diag(1, -1), SSP::Face_data(), nullptr, nullptr), 0., 1e-15);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chain rule J = Q P^-1 (Appendix A) and the paper's closed forms in X-space (Appendices B, D).
+
+namespace {
+
+Eigen::MatrixXd kron(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B)
+{
+  Eigen::MatrixXd K(A.rows() * B.rows(), A.cols() * B.cols());
+  for(int i = 0; i < A.rows(); ++i)
+    for(int j = 0; j < A.cols(); ++j)
+      K.block(i * B.rows(), j * B.cols(), B.rows(), B.cols()) = A(i, j) * B;
+  return K;
+}
+
+// commutation matrix: K_mn vec(A) = vec(A^T) for A of size m x n
+Eigen::MatrixXd commutation(int m, int n)
+{
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m * n, m * n);
+  for(int i = 0; i < m; ++i)
+    for(int j = 0; j < n; ++j)
+      K(i * n + j, j * m + i) = 1.;  // vec(A)[j*m+i] = A(i,j) = vec(A^T)[i*n+j]
+  return K;
+}
+
+Eigen::MatrixXd vec_col(const Eigen::MatrixXd& A)
+{
+  return Eigen::Map<const Eigen::VectorXd>(A.data(), A.size());
+}
+
+struct Triangle_case
+{
+  SSP::Triangle_jacobian tj;
+  Eigen::Matrix<double, 3, 2> X;  // corner UVs as rows
+};
+
+Triangle_case random_triangle(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> c(-1, 1);
+  for(;;)
+  {
+    Eigen::Vector3d p[3];
+    for(auto& q : p) q = Eigen::Vector3d(c(rng), c(rng), c(rng));
+    SSP::Triangle_jacobian tj(p[0], p[1], p[2]);
+    if(tj.is_degenerate() || tj.area() < 0.1) continue;
+    // UVs: an orientation-preserving, well-conditioned image of the local triangle
+    const Matrix2d A = random_jacobian(rng);
+    Eigen::Matrix<double, 3, 2> X;
+    X.row(0) = Eigen::RowVector2d(c(rng), c(rng));
+    X.row(1) = X.row(0) + (A * tj.P().col(0)).transpose();
+    X.row(2) = X.row(0) + (A * tj.P().col(1)).transpose();
+    return {tj, X};
+  }
+}
+
+Vector6d interleave(const Eigen::Matrix<double, 3, 2>& X)
+{
+  Vector6d x;
+  x << X(0, 0), X(0, 1), X(1, 0), X(1, 1), X(2, 0), X(2, 1);
+  return x;
+}
+
+Eigen::Matrix<double, 3, 2> deinterleave(const Vector6d& x)
+{
+  Eigen::Matrix<double, 3, 2> X;
+  X << x[0], x[1], x[2], x[3], x[4], x[5];
+  return X;
+}
+
+} // namespace
+
+TEST(Triangle_jacobian, identity_layout_and_finite_differences_in_uv)
+{
+  std::mt19937 rng(19);
+  for(int trial = 0; trial < 50; ++trial)
+  {
+    Triangle_case t = random_triangle(rng);
+    // the local layout itself has J = I
+    Eigen::Matrix<double, 3, 2> L;
+    L << 0, 0, t.tj.P()(0, 0), t.tj.P()(1, 0), t.tj.P()(0, 1), t.tj.P()(1, 1);
+    EXPECT_LE((t.tj.jacobian(L) - Matrix2d::Identity()).norm(), 1e-12);
+    // translation invariance
+    Eigen::Matrix<double, 3, 2> T = t.X;
+    T.rowwise() += Eigen::RowVector2d(3, -2);
+    EXPECT_LE((t.tj.jacobian(T) - t.tj.jacobian(t.X)).norm(), 1e-12);
+    // chain rule through DJ for the combined energy, against FD in the 6 UV unknowns
+    const SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> E({10., 1.});
+    auto eval = [&](const Vector6d& x, Vector6d* g, Matrix6d* H) {
+      Vector4d gJ;
+      Matrix4d HJ;
+      const double e = E.evaluate_face(t.tj.jacobian(deinterleave(x)), SSP::Face_data(), &gJ, &HJ);
+      if(g) *g = t.tj.pull_back_gradient(gJ);
+      if(H) *H = t.tj.pull_back_hessian(HJ);
+      return e;
+    };
+    Vector6d g, g_fd;
+    Matrix6d H, H_fd;
+    const Vector6d x = interleave(t.X);
+    eval(x, &g, &H);
+    finite_differences<6>(eval, x, g_fd, H_fd);
+    EXPECT_LE(relative_error(g, g_fd), 1e-6);
+    EXPECT_LE(relative_error(H, H_fd), 1e-6);
+  }
+}
+
+TEST(Paper_closed_forms, appendix_A_DJ_equals_G_kron_I2_times_K32)
+{
+  std::mt19937 rng(23);
+  Triangle_case t = random_triangle(rng);
+  // paper: DJ(X) = (G kron I2) K32, with respect to vec(X) (column stack of the 3x2 X)
+  const Eigen::MatrixXd DJ_paper = kron(t.tj.G(), Eigen::Matrix2d::Identity()) * commutation(3, 2);
+  // ours is with respect to the interleaved x = vec(X^T) = K32 vec(X)
+  const Eigen::MatrixXd DJ_ours = t.tj.DJ() * commutation(3, 2);
+  EXPECT_LE((DJ_paper - DJ_ours).norm(), 1e-14);
+  // and it gives vec(J)
+  EXPECT_LE((DJ_paper * vec_col(t.X) - vec_col(t.tj.jacobian(t.X))).norm(), 1e-12);
+}
+
+TEST(Paper_closed_forms, appendix_B_shear_gradient_and_hessian)
+{
+  std::mt19937 rng(29);
+  const Eigen::Matrix2d I2 = Eigen::Matrix2d::Identity();
+  const Eigen::MatrixXd I4 = Eigen::MatrixXd::Identity(4, 4), I6 = Eigen::MatrixXd::Identity(6, 6);
+  // N2 = (I4 + K22) / 2: symmetric idempotent
+  const Eigen::MatrixXd N2 = 0.5 * (I4 + commutation(2, 2));
+  auto E = [](int i, int j) { Eigen::MatrixXd e = Eigen::MatrixXd::Zero(2, 2); e(j, i) = 1.; return e; };  // E_ij = e_j e_i'
+  for(int trial = 0; trial < 30; ++trial)
+  {
+    Triangle_case t = random_triangle(rng);
+    const Matrix2d J = t.tj.jacobian(t.X);
+    const Eigen::MatrixXd DJ = kron(t.tj.G(), I2) * commutation(3, 2);          // 4x6
+    const Eigen::MatrixXd DMJ = 2. * N2 * kron(J, I2);                           // 4x4
+    const Eigen::MatrixXd DMX = DMJ * DJ;                                        // 4x6
+    Eigen::MatrixXd DmM(3, 4);                                                   // 3x4
+    DmM.row(0) = vec_col(E(0, 0)).transpose();
+    DmM.row(1) = vec_col(E(0, 1)).transpose();
+    DmM.row(2) = vec_col(E(1, 1)).transpose();
+    const Eigen::MatrixXd DmX = DmM * DMX;                                       // 3x6
+    const Matrix2d M = J * J.transpose();
+    const double m11 = M(0, 0), m12 = M(0, 1), m22 = M(1, 1);
+    Eigen::Vector3d dphi;
+    Eigen::Matrix3d hphi;
+    SSP::Shear_energy::phi_derivatives(m11, m12, m22, dphi, hphi);
+    // the paper's D phi(m) and H phi(m), as printed
+    Eigen::RowVector3d dphi_paper(-m12 * m12 / (m11 * m11 * m22), 2 * m12 / (m11 * m22),
+                                  -m12 * m12 / (m11 * m22 * m22));
+    Eigen::Matrix3d hphi_paper;
+    hphi_paper << 2 * m12 * m12 / (m11 * m11 * m11 * m22), -2 * m12 / (m11 * m11 * m22), m12 * m12 / (m11 * m11 * m22 * m22),
+                  -2 * m12 / (m11 * m11 * m22), 2 / (m11 * m22), -2 * m12 / (m11 * m22 * m22),
+                  m12 * m12 / (m11 * m11 * m22 * m22), -2 * m12 / (m11 * m22 * m22), 2 * m12 * m12 / (m11 * m22 * m22 * m22);
+    EXPECT_LE((dphi.transpose() - dphi_paper).norm(), 1e-12 * (1 + dphi.norm()));
+    EXPECT_LE((hphi - hphi_paper).norm(), 1e-12 * (1 + hphi.norm()));
+    // B.1: D phi(X) = D phi(m) Dm(X)
+    const Eigen::RowVectorXd grad_paper = dphi_paper * DmX;
+    // B.2: H phi(X) = Dm(X)' H phi(m) Dm(X) + (D phi(m) kron I6) Hm(X)
+    //      Hm(X) = (Dm(M) kron I6) HM(X), HM(X) = (I4 kron DJ)' HM(J) DJ,
+    //      HM(J) = sym [I2 kron 2E_11; I2 kron 2E_21; I2 kron 2E_12; I2 kron 2E_22]
+    Eigen::MatrixXd HMJ(16, 4);
+    const int order[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};  // c_11, c_21, c_12, c_22
+    for(int b = 0; b < 4; ++b)
+    {
+      const Eigen::MatrixXd B = kron(I2, 2. * E(order[b][0], order[b][1]));
+      HMJ.block(4 * b, 0, 4, 4) = 0.5 * (B + B.transpose());
+    }
+    const Eigen::MatrixXd HMX = kron(I4, DJ).transpose() * HMJ * DJ;             // 24x6
+    const Eigen::MatrixXd HmX = kron(DmM, I6) * HMX;                             // 18x6
+    const Eigen::MatrixXd hess_paper = DmX.transpose() * hphi_paper * DmX + kron(dphi_paper, I6) * HmX;
+    // ours, in the paper's ordering of X
+    Vector4d gJ;
+    Matrix4d HJ;
+    SSP::Shear_energy().evaluate(J, SSP::Face_data(), &gJ, &HJ);
+    const Eigen::MatrixXd K = commutation(3, 2);
+    const Eigen::VectorXd grad_ours = K.transpose() * t.tj.pull_back_gradient(gJ);
+    const Eigen::MatrixXd hess_ours = K.transpose() * t.tj.pull_back_hessian(HJ) * K;
+    EXPECT_LE(relative_error(grad_ours, grad_paper.transpose()), 1e-10);
+    EXPECT_LE(relative_error(hess_ours, hess_paper), 1e-10);
+  }
+}
+
+TEST(Paper_closed_forms, appendix_D_frame_gradient)
+{
+  std::mt19937 rng(31);
+  const Eigen::Matrix2d I2 = Eigen::Matrix2d::Identity();
+  for(int trial = 0; trial < 30; ++trial)
+  {
+    Triangle_case t = random_triangle(rng);
+    const SSP::Face_data data = random_frame(rng);
+    const Matrix2d J = t.tj.jacobian(t.X), Ji = J.inverse(), A = data.frame;
+    const Eigen::MatrixXd DJ = kron(t.tj.G(), I2) * commutation(3, 2);
+    // D.1: D J^-1(X) = -(J^-T kron J^-1) DJ(X); D xi(X) = vec(J - A)' DJ + vec(J^-1 - A^-1)' DJ^-1
+    const Eigen::MatrixXd DJi = -kron(Ji.transpose(), Ji) * DJ;
+    const Eigen::RowVectorXd grad_paper = vec_col(J - A).transpose() * DJ + vec_col(Ji - A.inverse()).transpose() * DJi;
+    Vector4d gJ;
+    SSP::Frame_alignment_energy().evaluate(J, data, &gJ, nullptr);
+    const Eigen::VectorXd grad_ours = commutation(3, 2).transpose() * t.tj.pull_back_gradient(gJ);
+    EXPECT_LE(relative_error(grad_ours, grad_paper.transpose()), 1e-10);
+    EXPECT_NEAR(SSP::Frame_alignment_energy().value(J, data), SSP::frame_distortion(J, A), 1e-12);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Distortion measures: the paper's known values (Sec. 4.2, Figures 2 and 3).
+
+TEST(Distortion, figure_2_shear_of_rectangle_and_parallelogram)
+{
+  EXPECT_NEAR(SSP::shear_distortion(diag(1, 2)), 0.0, 1e-12);
+  const double expected = 90 - 2 * std::atan(1. / 2.) * 180 / kPi;  // 90 - 2 arccot 2
+  EXPECT_NEAR(expected, 36.8699, 1e-4);
+  EXPECT_NEAR(SSP::shear_distortion(rotation(kPi / 4) * diag(1, 2)), expected, 1e-10);
+  EXPECT_NEAR(SSP::shear_distortion(rotation(kPi / 4) * diag(1, 2) * rotation(kPi / 4)), expected, 1e-10);
+  for(double a : {0.1, 0.7, 1.3, kPi / 4, 2.9})
+    EXPECT_NEAR(SSP::shear_distortion(diag(1, 2) * rotation(a)), 0.0, 1e-10) << a;
+  // all three maps of Figure 2 have the same isometric and conformal distortion
+  for(const Matrix2d& J : {Matrix2d(diag(1, 2)), Matrix2d(rotation(kPi / 4) * diag(1, 2) * rotation(kPi / 4)),
+                           Matrix2d(rotation(kPi / 4) * diag(1, 2))})
+  {
+    EXPECT_NEAR(SSP::isometric_distortion(J), 2.0, 1e-12);
+    EXPECT_NEAR(SSP::little_dilatation(J), 1. / 3., 1e-12);
+  }
+}
+
+TEST(Distortion, figure_3_columns)
+{
+  struct Column { double K, k, theta; };
+  for(const Column c : {Column{1.0, 0.0, 0.0}, Column{1.09, 0.04, 5.0}, Column{1.19, 0.09, 10.0}})
+  {
+    // J with singular values (K, 1): tau = K; U = R(45 deg) gives the maximal shear
+    const Matrix2d J0 = diag(c.K, 1) * rotation(0.3);
+    const Matrix2d J45 = rotation(kPi / 4) * diag(c.K, 1) * rotation(0.3);
+    const double theta_max = 90 - 2 * std::atan(1. / c.K) * 180 / kPi;
+    EXPECT_NEAR(SSP::isometric_distortion(J0), c.K, 1e-12);
+    EXPECT_NEAR(SSP::isometric_distortion(J45), c.K, 1e-12);
+    EXPECT_NEAR(SSP::little_dilatation(J45), (c.K - 1) / (c.K + 1), 1e-12);
+    EXPECT_NEAR(SSP::little_dilatation(J45), c.k, 0.005);  // the figure's rounding
+    EXPECT_NEAR(SSP::shear_distortion(J0), 0.0, 1e-10);
+    EXPECT_NEAR(SSP::shear_distortion(J45), theta_max, 1e-9);
+    EXPECT_NEAR(SSP::shear_distortion(J45), c.theta, 0.1);
+    // no rotation U gives more shear than theta_max
+    for(double u = 0; u < kPi; u += 0.05)
+      EXPECT_LE(SSP::shear_distortion(rotation(u) * diag(c.K, 1)), theta_max + 1e-9);
+  }
+  // maximal conformal distortion for a given tau: K = tau^2
+  EXPECT_NEAR(SSP::isometric_distortion(diag(1.5, 1 / 1.5)), 1.5, 1e-12);
+}
+
+TEST(Distortion, degenerate_and_inverted)
+{
+  const Matrix2d flat = (Matrix2d() << 1, 2, 2, 4).finished();
+  EXPECT_EQ(SSP::isometric_distortion(flat), HUGE_VAL);
+  EXPECT_EQ(SSP::isometric_distortion(diag(1, -1)), HUGE_VAL);
+  EXPECT_NEAR(SSP::little_dilatation(flat), 1.0, 1e-12);
+  EXPECT_GT(SSP::little_dilatation(diag(2, -1)), 1.0);
+  EXPECT_EQ(SSP::little_dilatation(diag(1, -1)), HUGE_VAL);
+  EXPECT_EQ(SSP::frame_distortion(diag(1, -1), Matrix2d::Identity()), HUGE_VAL);
+  EXPECT_NEAR(SSP::shear_distortion(flat), 90.0, 1e-9);       // parallel rows: collapsed angle
+  EXPECT_NEAR(SSP::shear_distortion(diag(1, -2)), 0.0, 1e-12); // a reflection keeps right angles
+  EXPECT_EQ(SSP::shear_distortion(Matrix2d::Zero()), 90.0);
+  const auto s = SSP::signed_singular_values(diag(3, -2));
+  EXPECT_NEAR(s.first, 3, 1e-14);
+  EXPECT_NEAR(s.second, -2, 1e-14);
+}
+
+TEST(Distortion, area_weighted_summary)
+{
+  const std::vector<Matrix2d> J = {Matrix2d::Identity(), rotation(kPi / 4) * diag(1, 2), diag(1, -1)};
+  const std::vector<double> areas = {3., 1., 0.};
+  const SSP::Distortion_report r = SSP::measure_distortion(J, {3., 1., 1e-300});
+  EXPECT_EQ(r.flipped_faces, 1u);
+  EXPECT_EQ(r.tau_stats.infinite_faces, 1u);
+  EXPECT_EQ(r.tau_stats.mean, HUGE_VAL);
+  const auto theta = SSP::summarize({0., 36.8699}, {3., 1.}, 0., 45., 45);
+  EXPECT_NEAR(theta.mean, 36.8699 / 4, 1e-12);
+  EXPECT_NEAR(theta.max, 36.8699, 1e-12);
+  EXPECT_NEAR(theta.histogram[0], 0.75, 1e-15);
+  EXPECT_NEAR(theta.histogram[36], 0.25, 1e-15);
+  double total = 0;
+  for(double h : r.theta_stats.histogram) total += h;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+}
