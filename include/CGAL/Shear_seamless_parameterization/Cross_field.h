@@ -1,0 +1,384 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_CROSS_FIELD_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_CROSS_FIELD_H
+
+#include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// Options of `compute_cross_field()`.
+struct Cross_field_options
+{
+  /// align the field with the edges marked in the sharp-edge map (hard constraints; see
+  /// `detect_sharp_edges()`, for which 60 degrees and chains of 5 edges are sensible defaults)
+  bool align_to_features = true;
+  /// align the field with boundary edges (hard constraints)
+  bool align_to_boundary = true;
+  /// weight of the soft alignment to principal curvature directions (paper, Fig. 11);
+  /// 0 switches it off. It is relative to the smoothness term (both are area-normalized).
+  double curvature_alignment_weight = 0.;
+  /// iterations of inverse power iteration for the unconstrained smoothest field
+  int power_iterations = 30;
+};
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// What `compute_cross_field()` and `compute_matchings_and_cones()` report.
+struct Cross_field_statistics
+{
+  std::size_t constrained_faces = 0;  ///< faces whose cross is fixed by a feature or boundary edge
+  std::size_t cones = 0;              ///< vertices with a non-zero index
+  int index_sum = 0;                  ///< sum of the indices, in quarter turns (4 chi for a consistent field)
+  double max_index_residual = 0.;     ///< largest distance of a computed index to its integer (round-off check)
+  double field_seconds = 0.;          ///< time of the field solve
+  double matching_seconds = 0.;       ///< time of matchings and cones
+};
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// marks the sharp edges of `tm` and returns how many there are: interior edges whose dihedral
+/// angle (the angle between the normals of their faces) exceeds `angle_degrees` and that belong
+/// to a chain of at least `min_chain_edges` such edges (connected through shared vertices).
+/// The chain length filters out the isolated creases of scanned or coarse organic meshes, which
+/// are not features and would only pin the field (and create cones) at random places.
+/// \tparam EdgeIsSharpMap a `ReadWritePropertyMap` from edges to `bool`
+template <class TriangleMesh, class EdgeIsSharpMap>
+std::size_t detect_sharp_edges(const TriangleMesh& tm, double angle_degrees, EdgeIsSharpMap sharp,
+                               std::size_t min_chain_edges = 5)
+{
+  internal::Mesh_indexing<TriangleMesh> idx(tm);
+  internal::Face_geometry<TriangleMesh, decltype(get(CGAL::vertex_point, tm))> geo(idx, get(CGAL::vertex_point, tm));
+  const double c = std::cos(angle_degrees * M_PI / 180.);
+  std::vector<char> is_sharp(idx.edge_list.size(), 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto h = halfedge(idx.edge_list[ei], tm), o = opposite(h, tm);
+    if(!is_border(h, tm) && !is_border(o, tm))
+      is_sharp[ei] = geo.face_normal[idx.f(face(h, tm))].dot(geo.face_normal[idx.f(face(o, tm))]) < c;
+  }
+  // connected components of the sharp edges, through their vertices
+  std::vector<std::size_t> parent(idx.vertex_list.size());
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+    if(is_sharp[ei])
+    {
+      const auto h = halfedge(idx.edge_list[ei], tm);
+      parent[find(idx.v(source(h, tm)))] = find(idx.v(target(h, tm)));
+    }
+  std::vector<std::size_t> chain_size(idx.vertex_list.size(), 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+    if(is_sharp[ei]) ++chain_size[find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))];
+  std::size_t n = 0;
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const bool s = is_sharp[ei] &&
+                   chain_size[find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))] >= min_chain_edges;
+    put(sharp, idx.edge_list[ei], s);
+    if(s) ++n;
+  }
+  return n;
+}
+
+namespace internal {
+
+// Per-face principal curvature directions in the 4th-power representation, weighted by the
+// anisotropy |k1 - k2| / (|k1| + |k2|): the face's shape operator is fitted to the change of the
+// (area-weighted) vertex normals along its three edges (Rusinkiewicz 2004).
+template <class TriangleMesh, class Geometry, class VertexPointMap>
+std::vector<std::complex<double>> curvature_directions(const TriangleMesh& tm, const Geometry& geo,
+                                                       VertexPointMap vpm)
+{
+  const auto& idx = geo.index;
+  std::vector<Eigen::Vector3d> vn(idx.vertex_list.size(), Eigen::Vector3d::Zero());
+  for(std::size_t fi = 0; fi < idx.face_list.size(); ++fi)
+    for(auto v : CGAL::vertices_around_face(halfedge(idx.face_list[fi], tm), tm))
+      vn[idx.v(v)] += geo.face_area[fi] * geo.face_normal[fi];
+  for(auto& n : vn) if(n.norm() > 0.) n.normalize();
+  std::vector<std::complex<double>> q(idx.face_list.size(), 0.);
+  auto P = [&](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return Eigen::Vector3d(p.x(), p.y(), p.z());
+  };
+  for(std::size_t fi = 0; fi < idx.face_list.size(); ++fi)
+  {
+    const auto h0 = halfedge(idx.face_list[fi], tm);
+    const Eigen::Vector3d p0 = P(source(h0, tm)), p1 = P(target(h0, tm));
+    const Eigen::Vector3d e1 = (p1 - p0).normalized(), e2 = geo.face_normal[fi].cross(e1);
+    // least squares for S (symmetric 2x2: s11, s12, s22) with S e = dn, over the 3 edges
+    Eigen::Matrix<double, 6, 3> A = Eigen::Matrix<double, 6, 3>::Zero();
+    Eigen::Matrix<double, 6, 1> b;
+    int r = 0;
+    for(auto h : CGAL::halfedges_around_face(h0, tm))
+    {
+      const Eigen::Vector3d d = P(target(h, tm)) - P(source(h, tm));
+      const Eigen::Vector3d dn = vn[idx.v(target(h, tm))] - vn[idx.v(source(h, tm))];
+      const double x = d.dot(e1), y = d.dot(e2);
+      A.row(r) << x, y, 0.;
+      b[r++] = dn.dot(e1);
+      A.row(r) << 0., x, y;
+      b[r++] = dn.dot(e2);
+    }
+    const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
+    Eigen::Matrix2d S;
+    S << s[0], s[1], s[1], s[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(S);
+    const double k1 = eig.eigenvalues()[0], k2 = eig.eigenvalues()[1];
+    const double denom = std::abs(k1) + std::abs(k2);
+    if(!(denom > 0.)) continue;
+    const double phi = std::atan2(eig.eigenvectors()(1, 0), eig.eigenvectors()(0, 0));
+    q[fi] = std::polar(std::abs(k1 - k2) / denom, 4. * phi);
+  }
+  return q;
+}
+
+} // namespace internal
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// computes the smoothest cross field on the faces of `tm` (Knöppel, Crane, Pinkall and
+/// Schröder 2013, "Globally optimal direction fields", face-based): the cross of face `f` is
+/// the set of directions at angles `a + k pi/2` in the face's local basis (origin at
+/// `source(halfedge(f))`, first axis along `halfedge(f)`), represented by `z_f = exp(4 i a)`;
+/// the field minimizes `sum_e w_e |z_g - r_e z_f|^2` (`r_e` the Levi-Civita transport across
+/// edge `e`, `w_e = |e|^2 / (A_f + A_g)`) relative to the area-weighted norm of `z`.
+///
+/// Without constraints this is the eigenvector of the smallest eigenvalue (inverse power
+/// iteration, one sparse factorization). Faces with a sharp or boundary edge are fixed to that
+/// edge's direction (the longest one if several); the others then follow from one sparse
+/// solve. The optional curvature term adds `w sum_f A_f |z_f - q_f|^2` with `q_f` the
+/// principal directions weighted by anisotropy.
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+/// \tparam EdgeIsSharpMap a `ReadablePropertyMap` from edges to `bool`
+/// \tparam FaceAngleMap a `WritablePropertyMap` from faces to `double`: the field's angle `a`
+/// \return `OK`, or `ERROR_SOLVER_FAILED`
+template <class TriangleMesh, class EdgeIsSharpMap, class FaceAngleMap>
+Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, FaceAngleMap face_angle,
+                               const Cross_field_options& options = Cross_field_options(),
+                               Cross_field_statistics* statistics = nullptr)
+{
+  typedef std::complex<double> Complex;
+  typedef Eigen::SparseMatrix<Complex> Matrix;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto vpm = get(CGAL::vertex_point, tm);
+  internal::Mesh_indexing<TriangleMesh> idx(tm);
+  internal::Face_geometry<TriangleMesh, decltype(vpm)> geo(idx, vpm);
+  const std::size_t nf = idx.face_list.size();
+  const double mean_area = geo.total_area / double(nf);
+
+  // Hard constraints: the direction of the longest sharp/boundary edge of a face.
+  std::vector<Complex> fixed(nf, 0.);
+  std::vector<double> fixed_length(nf, 0.);
+  std::vector<char> is_fixed(nf, 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const bool border = is_border(e, tm);
+    if(!((border && options.align_to_boundary) || (!border && options.align_to_features && get(sharp, e))))
+      continue;
+    for(auto h : {halfedge(e, tm), opposite(halfedge(e, tm), tm)})
+    {
+      if(is_border(h, tm)) continue;
+      const std::size_t fi = idx.f(face(h, tm));
+      if(geo.edge_length[ei] > fixed_length[fi])
+      {
+        fixed_length[fi] = geo.edge_length[ei];
+        fixed[fi] = std::polar(1., 4. * geo.halfedge_angle[idx.h(h)]);
+        is_fixed[fi] = 1;
+      }
+    }
+  }
+  std::size_t n_fixed = 0;
+  for(char c : is_fixed) n_fixed += c;
+
+  // Free faces get unknowns.
+  std::vector<std::size_t> unknown(nf, std::size_t(-1));
+  std::size_t nu = 0;
+  for(std::size_t fi = 0; fi < nf; ++fi)
+    if(!is_fixed[fi]) unknown[fi] = nu++;
+
+  std::vector<Complex> z(nf, 0.);
+  for(std::size_t fi = 0; fi < nf; ++fi) if(is_fixed[fi]) z[fi] = fixed[fi];
+
+  if(nu > 0)
+  {
+    std::vector<Eigen::Triplet<Complex>> triplets;
+    Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nu);
+    Eigen::VectorXd mass(nu);
+    for(std::size_t fi = 0; fi < nf; ++fi)
+      if(!is_fixed[fi]) mass[unknown[fi]] = geo.face_area[fi] / mean_area;
+    for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+    {
+      const auto h = halfedge(idx.edge_list[ei], tm), o = opposite(h, tm);
+      if(is_border(h, tm) || is_border(o, tm)) continue;
+      const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
+      const double w = geo.edge_length[ei] * geo.edge_length[ei] / (geo.face_area[f] + geo.face_area[g]);
+      const Complex r = std::polar(1., 4. * geo.transport[idx.h(h)]);  // z_g ~ r z_f
+      const std::size_t uf = unknown[f], ug = unknown[g];
+      if(uf != std::size_t(-1)) triplets.emplace_back(int(uf), int(uf), w);
+      if(ug != std::size_t(-1)) triplets.emplace_back(int(ug), int(ug), w);
+      if(uf != std::size_t(-1) && ug != std::size_t(-1))
+      {
+        triplets.emplace_back(int(ug), int(uf), -w * r);
+        triplets.emplace_back(int(uf), int(ug), -w * std::conj(r));
+      }
+      else if(uf != std::size_t(-1))
+        rhs[uf] += w * std::conj(r) * fixed[g];   // from |z_g - r z_f|^2 with z_g fixed
+      else if(ug != std::size_t(-1))
+        rhs[ug] += w * r * fixed[f];
+    }
+    const double wc = options.curvature_alignment_weight;
+    if(wc > 0.)
+    {
+      const auto q = internal::curvature_directions(tm, geo, vpm);
+      for(std::size_t fi = 0; fi < nf; ++fi)
+        if(!is_fixed[fi])
+        {
+          triplets.emplace_back(int(unknown[fi]), int(unknown[fi]), wc * mass[unknown[fi]]);
+          rhs[unknown[fi]] += wc * mass[unknown[fi]] * q[fi];
+        }
+    }
+    const bool eigenproblem = (n_fixed == 0 && !(wc > 0.));
+    if(eigenproblem)  // tiny shift: L is singular when a parallel field exists (flat torus)
+      for(std::size_t i = 0; i < nu; ++i) triplets.emplace_back(int(i), int(i), 1e-8 * mass[i]);
+    Matrix L(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SimplicialLDLT<Matrix> solver(L);
+    if(solver.info() != Eigen::Success) return ERROR_SOLVER_FAILED;
+    Eigen::VectorXcd x;
+    if(eigenproblem)
+    {
+      // inverse power iteration L x_{k+1} = M x_k; a fixed pseudo-random start (deterministic)
+      x.resize(nu);
+      for(std::size_t i = 0; i < nu; ++i)
+        x[i] = std::polar(1., 2.399963 * double(i));
+      for(int it = 0; it < options.power_iterations; ++it)
+      {
+        Eigen::VectorXcd y = solver.solve((mass.array() * x.array()).matrix());
+        const double n = std::sqrt((mass.array() * y.array().abs2()).sum());
+        if(!(n > 0.) || !y.allFinite()) return ERROR_SOLVER_FAILED;
+        x = y / n;
+      }
+    }
+    else
+    {
+      x = solver.solve(rhs);
+      if(!x.allFinite()) return ERROR_SOLVER_FAILED;
+    }
+    for(std::size_t fi = 0; fi < nf; ++fi)
+      if(!is_fixed[fi]) z[fi] = x[unknown[fi]];
+  }
+  for(std::size_t fi = 0; fi < nf; ++fi)
+    put(face_angle, idx.face_list[fi], std::abs(z[fi]) > 0. ? std::arg(z[fi]) / 4. : 0.);
+  if(statistics != nullptr)
+  {
+    statistics->constrained_faces = n_fixed;
+    statistics->field_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return OK;
+}
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// computes the matching (period jump) of every interior edge and the index of every vertex
+/// from a cross field given by its angles per face (as written by `compute_cross_field()`, or
+/// supplied by the user).
+///
+/// Matching: for `h = halfedge(e)`, `f = face(h)`, `g = face(opposite(h))`, the integer `m` with
+/// `a_g = a_f + t_e + m pi/2 + eps`, `|eps| <= pi/4`, `t_e` the transport angle from `f` to `g`;
+/// stored modulo 4 (0 on boundary edges). Index of a vertex, in quarter turns:
+/// `(2/pi) (K_v + sum eps)` around the vertex (`K_v` the angle defect, `pi - angle sum` on the
+/// boundary), an integer; cones are the vertices with a non-zero index. On a closed mesh the
+/// indices sum to `4 chi` (Poincaré-Hopf), and on a mesh with boundary too when the field is
+/// aligned with the boundary.
+/// \tparam FaceAngleMap a `ReadablePropertyMap` from faces to `double`
+/// \tparam EdgeMatchingMap a `WritablePropertyMap` from edges to `int`
+/// \tparam VertexIndexMap a `WritablePropertyMap` from vertices to `int`
+template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class VertexIndexMap>
+Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face_angle,
+                                       EdgeMatchingMap matching, VertexIndexMap cone_index,
+                                       Cross_field_statistics* statistics = nullptr)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto vpm = get(CGAL::vertex_point, tm);
+  internal::Mesh_indexing<TriangleMesh> idx(tm);
+  internal::Face_geometry<TriangleMesh, decltype(vpm)> geo(idx, vpm);
+  const double quarter = M_PI / 2.;
+  // signed matching and residual per halfedge (crossing from face(h) to face(opposite(h)))
+  std::vector<int> m(idx.halfedge_list.size(), 0);
+  std::vector<double> eps(idx.halfedge_list.size(), 0.);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const auto h = halfedge(e, tm), o = opposite(h, tm);
+    if(is_border(h, tm) || is_border(o, tm)) { put(matching, e, 0); continue; }
+    const double af = get(face_angle, face(h, tm)), ag = get(face_angle, face(o, tm));
+    const double d = ag - af - geo.transport[idx.h(h)];
+    const int k = int(std::lround(d / quarter));
+    m[idx.h(h)] = k;
+    m[idx.h(o)] = -k;
+    eps[idx.h(h)] = d - k * quarter;
+    eps[idx.h(o)] = -eps[idx.h(h)];
+    put(matching, e, ((k % 4) + 4) % 4);
+  }
+  std::size_t cones = 0;
+  int sum = 0;
+  double max_residual = 0.;
+  for(auto v : vertices(tm))
+  {
+    // walk the faces around v clockwise: h_{i+1} = opposite(next(h_i)), crossing next(h_i)
+    const bool on_border = static_cast<bool>(is_border(v, tm));
+    auto start = halfedge(v, tm);  // target(start) == v
+    if(on_border)
+    {
+      for(auto h : CGAL::halfedges_around_target(v, tm))
+        if(!is_border(h, tm) && is_border(opposite(h, tm), tm)) { start = h; break; }
+    }
+    else if(is_border(start, tm))
+      start = opposite(next(start, tm), tm);
+    double angle_sum = 0., eps_cw = 0.;
+    auto h = start;
+    for(;;)
+    {
+      angle_sum += geo.corner_angle[idx.h(h)];
+      const auto c = next(h, tm);
+      if(is_border(opposite(c, tm), tm)) break;
+      eps_cw += eps[idx.h(c)];
+      h = opposite(c, tm);
+      if(h == start) break;
+    }
+    const double defect = (on_border ? M_PI : 2. * M_PI) - angle_sum;
+    const double real_index = (defect - eps_cw) / quarter;  // sum of eps counterclockwise = -eps_cw
+    const int index = int(std::lround(real_index));
+    max_residual = (std::max)(max_residual, std::abs(real_index - index));
+    put(cone_index, v, index);
+    sum += index;
+    if(index != 0) ++cones;
+  }
+  if(statistics != nullptr)
+  {
+    statistics->cones = cones;
+    statistics->index_sum = sum;
+    statistics->max_index_residual = max_residual;
+    statistics->matching_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return OK;
+}
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_CROSS_FIELD_H

@@ -1,0 +1,107 @@
+// Small meshes generated in code for the tests: a subdivided cube, a torus of revolution,
+// a flat square, a cylinder. Every face is counterclockwise seen from outside.
+#ifndef SSP_TEST_GENERATED_MESHES_H
+#define SSP_TEST_GENERATED_MESHES_H
+
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <vector>
+
+namespace ssp_test {
+
+template <class Mesh>
+void make_grid(Mesh& m, int nu, int nv, bool wrap_u, bool wrap_v,
+               const std::function<typename Mesh::Point(double, double)>& position)
+{
+  typedef typename Mesh::Vertex_index V;
+  m.clear();
+  const int cu = wrap_u ? nu : nu + 1, cv = wrap_v ? nv : nv + 1;
+  std::vector<V> vs;
+  for(int j = 0; j < cv; ++j)
+    for(int i = 0; i < cu; ++i) vs.push_back(m.add_vertex(position(double(i) / nu, double(j) / nv)));
+  auto at = [&](int i, int j) { return vs[(j % cv) * cu + (i % cu)]; };
+  for(int j = 0; j < nv; ++j)
+    for(int i = 0; i < nu; ++i)
+    {
+      // alternate the diagonal so the mesh has no preferred direction
+      if((i + j) % 2 == 0)
+      {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+      else
+      {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+}
+
+template <class Mesh>
+void make_torus(Mesh& m, double R, double r, int nu, int nv)
+{
+  typedef typename Mesh::Point P;
+  make_grid<Mesh>(m, nu, nv, true, true, [&](double u, double v) {
+    const double a = 2 * M_PI * u, b = 2 * M_PI * v;
+    return P((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
+  });
+}
+
+template <class Mesh>
+void make_square(Mesh& m, int n, double size = 1.)
+{
+  typedef typename Mesh::Point P;
+  make_grid<Mesh>(m, n, n, false, false, [&](double u, double v) { return P(size * u, size * v, 0.); });
+}
+
+template <class Mesh>
+void make_cylinder(Mesh& m, int nu, int nv, double radius = 1., double height = 2.)
+{
+  typedef typename Mesh::Point P;
+  make_grid<Mesh>(m, nu, nv, true, false, [&](double u, double v) {
+    return P(radius * std::cos(2 * M_PI * u), radius * std::sin(2 * M_PI * u), height * v);
+  });
+}
+
+// A cube [-1,1]^3 whose faces are n x n grids, welded along its edges.
+template <class Mesh>
+void make_cube(Mesh& m, int n)
+{
+  typedef typename Mesh::Point P;
+  typedef typename Mesh::Vertex_index V;
+  m.clear();
+  std::map<std::array<long, 3>, V> weld;
+  auto vertex = [&](double x, double y, double z) {
+    const std::array<long, 3> key = {std::lround(x * n * 2), std::lround(y * n * 2), std::lround(z * n * 2)};
+    auto it = weld.find(key);
+    if(it != weld.end()) return it->second;
+    const V v = m.add_vertex(P(x, y, z));
+    weld[key] = v;
+    return v;
+  };
+  // each face: origin o, axes a, b with a x b pointing outwards
+  const double F[6][9] = {{-1, -1, 1, 1, 0, 0, 0, 1, 0},  {-1, 1, -1, 1, 0, 0, 0, -1, 0},
+                          {1, -1, -1, 0, 1, 0, 0, 0, 1},  {-1, -1, -1, 0, 0, 1, 0, 1, 0},
+                          {-1, -1, -1, 1, 0, 0, 0, 0, 1}, {-1, 1, -1, 0, 0, 1, 1, 0, 0}};
+  for(const auto& f : F)
+  {
+    auto p = [&](int i, int j) {
+      const double s = 2. * i / n, t = 2. * j / n;
+      return vertex(f[0] + s * f[3] + t * f[6], f[1] + s * f[4] + t * f[7], f[2] + s * f[5] + t * f[8]);
+    };
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i)
+      {
+        m.add_face(p(i, j), p(i + 1, j), p(i + 1, j + 1));
+        m.add_face(p(i, j), p(i + 1, j + 1), p(i, j + 1));
+      }
+  }
+}
+
+} // namespace ssp_test
+
+#endif
