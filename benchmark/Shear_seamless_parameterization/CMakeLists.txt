@@ -1,1 +1,4 @@
-# benchmarks come with the optimizer (issue: benchmark)
+# Benchmarks (off by default: -DSSP_BUILD_BENCHMARKS=ON). They read ../shared/data/meshes.
+add_executable(benchmark_field_cut benchmark_field_cut.cpp)
+target_link_libraries(benchmark_field_cut PRIVATE SSP::Shear_seamless_parameterization)
+target_compile_definitions(benchmark_field_cut PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")

@@ -2,3 +2,7 @@
 add_executable(ssp_parameterize ssp_parameterize.cpp)
 target_link_libraries(ssp_parameterize PRIVATE SSP::Shear_seamless_parameterization)
 target_compile_definitions(ssp_parameterize PRIVATE SSP_DEFAULT_MESH="${SSP_DEFAULT_MESH}")
+
+add_executable(ssp_field_and_cut ssp_field_and_cut.cpp)
+target_link_libraries(ssp_field_and_cut PRIVATE SSP::Shear_seamless_parameterization)
+target_compile_definitions(ssp_field_and_cut PRIVATE SSP_DEFAULT_MESH="${SSP_DEFAULT_MESH}")

@@ -22,5 +22,8 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Scaled_jacobian_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
+#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
+#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
 #endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H

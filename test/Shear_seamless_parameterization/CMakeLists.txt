@@ -26,3 +26,8 @@ if(EXISTS "${SSP_SHARED_MESH_DIR}/camelhead.off")
 endif()
 add_test(NAME ssp_parameterize_rejects_missing_file COMMAND ssp_parameterize /nonexistent/mesh.off)
 set_tests_properties(ssp_parameterize_rejects_missing_file PROPERTIES WILL_FAIL TRUE)
+
+add_executable(test_field_cut test_field_cut.cpp)
+target_link_libraries(test_field_cut PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main)
+target_compile_definitions(test_field_cut PRIVATE CGAL_DEBUG SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+gtest_discover_tests(test_field_cut DISCOVERY_TIMEOUT 60)

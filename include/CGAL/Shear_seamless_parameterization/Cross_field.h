@@ -15,6 +15,8 @@
 #include <Eigen/Sparse>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -34,8 +36,9 @@ struct Cross_field_options
   /// weight of the soft alignment to principal curvature directions (paper, Fig. 11);
   /// 0 switches it off. It is relative to the smoothness term (both are area-normalized).
   double curvature_alignment_weight = 0.;
-  /// iterations of inverse power iteration for the unconstrained smoothest field
-  int power_iterations = 30;
+  /// maximal number of inverse power iterations for the unconstrained smoothest field (it stops
+  /// earlier, when the Rayleigh quotient changes by less than 1e-3 relative)
+  int power_iterations = 50;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationField
@@ -45,7 +48,12 @@ struct Cross_field_statistics
   std::size_t constrained_faces = 0;  ///< faces whose cross is fixed by a feature or boundary edge
   std::size_t cones = 0;              ///< vertices with a non-zero index
   int index_sum = 0;                  ///< sum of the indices, in quarter turns (4 chi for a consistent field)
-  double max_index_residual = 0.;     ///< largest distance of a computed index to its integer (round-off check)
+  /// largest distance of an interior vertex's computed index to its integer (a round-off check)
+  double max_index_residual = 0.;
+  /// the same on the boundary, where it is not round-off: a face with two boundary edges is
+  /// aligned with one of them only, so the index of their common vertex is rounded
+  double max_boundary_index_residual = 0.;
+  int power_iterations = 0;           ///< inverse power iterations done (0 with constraints: one solve)
   double field_seconds = 0.;          ///< time of the field solve
   double matching_seconds = 0.;       ///< time of matchings and cones
 };
@@ -266,13 +274,21 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
       x.resize(nu);
       for(std::size_t i = 0; i < nu; ++i)
         x[i] = std::polar(1., 2.399963 * double(i));
-      for(int it = 0; it < options.power_iterations; ++it)
+      // stop when the Rayleigh quotient settles (relative change below 1e-3)
+      double lambda_prev = -1.;
+      int it = 0;
+      for(; it < options.power_iterations; ++it)
       {
-        Eigen::VectorXcd y = solver.solve((mass.array() * x.array()).matrix());
+        const Eigen::VectorXcd mx = (mass.array() * x.array()).matrix();
+        Eigen::VectorXcd y = solver.solve(mx);
         const double n = std::sqrt((mass.array() * y.array().abs2()).sum());
         if(!(n > 0.) || !y.allFinite()) return ERROR_SOLVER_FAILED;
+        const double lambda = std::real(x.dot(mx)) / std::real(y.dot(mx));  // x^H M x / x^H M L^-1 M x
         x = y / n;
+        if(lambda_prev > 0. && std::abs(lambda - lambda_prev) <= 1e-3 * std::abs(lambda)) { ++it; break; }
+        lambda_prev = lambda;
       }
+      if(statistics != nullptr) statistics->power_iterations = it;
     }
     else
     {
@@ -336,7 +352,7 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   }
   std::size_t cones = 0;
   int sum = 0;
-  double max_residual = 0.;
+  double max_residual = 0., max_boundary_residual = 0.;
   for(auto v : vertices(tm))
   {
     // walk the faces around v clockwise: h_{i+1} = opposite(next(h_i)), crossing next(h_i)
@@ -363,7 +379,8 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     const double defect = (on_border ? M_PI : 2. * M_PI) - angle_sum;
     const double real_index = (defect - eps_cw) / quarter;  // sum of eps counterclockwise = -eps_cw
     const int index = int(std::lround(real_index));
-    max_residual = (std::max)(max_residual, std::abs(real_index - index));
+    double& residual = on_border ? max_boundary_residual : max_residual;
+    residual = (std::max)(residual, std::abs(real_index - index));
     put(cone_index, v, index);
     sum += index;
     if(index != 0) ++cones;
@@ -373,6 +390,7 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     statistics->cones = cones;
     statistics->index_sum = sum;
     statistics->max_index_residual = max_residual;
+    statistics->max_boundary_index_residual = max_boundary_residual;
     statistics->matching_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return OK;

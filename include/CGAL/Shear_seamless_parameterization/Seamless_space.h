@@ -64,8 +64,10 @@ public:
   /// One seam edge as seen by the constraints.
   struct Seam_edge
   {
-    std::size_t p1, q1;  ///< wedges at the source and target of the edge on the first side
-    std::size_t p2, q2;  ///< wedges at the same vertices on the second side
+    std::size_t p1;  ///< wedge at the source of the edge on the first side
+    std::size_t q1;  ///< wedge at the target of the edge on the first side
+    std::size_t p2;  ///< wedge at the source of the edge on the second side
+    std::size_t q2;  ///< wedge at the target of the edge on the second side
     int rotation;        ///< `k` in 0..3: `uv(q2) - uv(p2) = R^k (uv(q1) - uv(p1))`
   };
 

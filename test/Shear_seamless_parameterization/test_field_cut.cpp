@@ -1,0 +1,340 @@
+// Cross field, matchings, cones, cut graph and the seamless space.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Seam_mesh.h>
+
+#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
+#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Energy_element.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+
+#include "generated_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <set>
+
+namespace SSP = CGAL::Shear_seamless_parameterization;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex;
+typedef Mesh::Edge_index Edge;
+typedef Mesh::Face_index Face;
+
+namespace {
+
+const std::string shared_dir = SSP_SHARED_MESH_DIR;
+bool have_shared() { return std::ifstream(shared_dir + "/README.md").good(); }
+
+// The pipeline up to the seamless space, with its property maps.
+struct Pipeline
+{
+  Mesh& m;
+  Mesh::Property_map<Edge, bool> sharp, seam;
+  Mesh::Property_map<Face, double> angle;
+  Mesh::Property_map<Edge, int> matching;
+  Mesh::Property_map<Vertex, int> cone;
+  SSP::Cross_field_statistics field_stats;
+  SSP::Cut_graph_statistics cut_stats;
+  SSP::Seamless_space<Mesh> space;
+  SSP::Error_code space_code = SSP::OK;
+
+  explicit Pipeline(Mesh& mesh, bool features = true, bool cut = true) : m(mesh)
+  {
+    sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+    seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+    angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+    matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+    cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+    if(features) SSP::detect_sharp_edges(m, 60., sharp);
+    EXPECT_EQ(SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field_stats), SSP::OK);
+    EXPECT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &field_stats), SSP::OK);
+    if(cut)
+    {
+      EXPECT_EQ(SSP::compute_cut_graph(m, cone, sharp, seam, &cut_stats), SSP::OK);
+      space_code = space.build(m, seam, angle, matching);
+    }
+  }
+
+  int euler() const { return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m)); }
+
+  double random_residual() const
+  {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1., 1.);
+    Eigen::VectorXd y(Eigen::Index(2 * space.free_count()));
+    for(Eigen::Index i = 0; i < y.size(); ++i) y[i] = u(rng);
+    return space.seam_residual(space.T() * y);
+  }
+};
+
+void expect_valid_cut(Pipeline& p, const std::string& name)
+{
+  ASSERT_EQ(p.space_code, SSP::OK) << name << ": " << p.space.message();
+  EXPECT_EQ(p.space.euler_characteristic(), 1) << name;
+  EXPECT_EQ(p.space.border_loops(), 1u) << name;
+  // every interior cone is on the seam
+  for(Vertex v : vertices(p.m))
+  {
+    if(get(p.cone, v) == 0 || is_border(v, p.m)) continue;
+    bool on = false;
+    for(auto h : CGAL::halfedges_around_target(v, p.m)) on = on || get(p.seam, edge(h, p.m));
+    EXPECT_TRUE(on) << name << ": cone " << v << " of index " << get(p.cone, v) << " is not on the seam";
+  }
+  EXPECT_LT(p.random_residual(), 1e-12) << name;
+}
+
+} // namespace
+
+TEST(Cross_field, cube_has_eight_corner_cones_of_one_quarter_turn)
+{
+  for(bool features : {true, false})
+  {
+    Mesh m;
+    ssp_test::make_cube(m, 4);
+    Pipeline p(m, features, false);
+    EXPECT_EQ(p.field_stats.cones, 8u);
+    for(Vertex v : vertices(m))
+    {
+      const auto& q = m.point(v);
+      const bool corner = std::abs(std::abs(q.x()) - 1) < 1e-12 && std::abs(std::abs(q.y()) - 1) < 1e-12 &&
+                          std::abs(std::abs(q.z()) - 1) < 1e-12;
+      EXPECT_EQ(get(p.cone, v), corner ? 1 : 0) << q;
+    }
+    EXPECT_LT(p.field_stats.max_index_residual, 1e-9);
+  }
+}
+
+TEST(Cross_field, thin_torus_is_cone_free_and_fat_torus_pairs_its_cones)
+{
+  Mesh thin;
+  ssp_test::make_torus(thin, 6., 1., 120, 20);
+  Pipeline p(thin, false, false);
+  EXPECT_EQ(p.field_stats.cones, 0u);
+  // a fat torus has cones (the smoothest 4-field pays less for them than for the turning of
+  // the field along the parallels), but they still sum to zero
+  Mesh fat;
+  ssp_test::make_torus(fat, 3., 1., 60, 20);
+  Pipeline q(fat, false, false);
+  EXPECT_EQ(q.field_stats.index_sum, 0);
+}
+
+TEST(Cross_field, flat_square_with_boundary_alignment_has_its_corners_as_cones)
+{
+  Mesh m;
+  ssp_test::make_square(m, 10);
+  Pipeline p(m, false, false);
+  EXPECT_EQ(p.field_stats.index_sum, 4);  // 4 chi, boundary vertices with their boundary index
+  EXPECT_EQ(p.field_stats.cones, 4u);
+  for(Vertex v : vertices(m))
+  {
+    const auto& q = m.point(v);
+    const bool corner = (q.x() == 0 || q.x() == 1) && (q.y() == 0 || q.y() == 1);
+    EXPECT_EQ(get(p.cone, v), corner ? 1 : 0);
+  }
+  // the field is the constant, axis-aligned one: every matching of a flat axis-aligned field
+  // is 0 after transport, and the angle error to the x axis is 0 on every face
+}
+
+TEST(Cross_field, poincare_hopf_on_every_shared_mesh)
+{
+  if(!have_shared()) GTEST_SKIP() << "shared meshes not found at " << shared_dir;
+  const char* files[] = {"eight.off", "helmet.off", "hand_lowres.obj", "spot_low_resolution.obj", "sh1.stl",
+                         "couplingdown.off", "torus.obj", "rocker-arm2500.obj", "elephant.off", "knot1.off",
+                         "holes.off", "fertility.off", "mech-holes-shark.off", "decimated-max.obj", "fandisk.off",
+                         "cheese.off", "cup_input_simple_10000.off", "camelhead.off", "mannequin-devil.off",
+                         "holes3.obj", "beetle.off", "boot.obj", "mountain.obj", "armadillo.off", "bunny00.off",
+                         "botijo.obj", "refined_elephant.off", "horse.ply"};
+  for(const char* f : files)
+  {
+    Mesh m;
+    std::string msg;
+    ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/" + f, m, &msg), SSP::OK) << f << ": " << msg;
+    Pipeline p(m, true, false);
+    EXPECT_EQ(p.field_stats.index_sum, 4 * p.euler()) << f;
+    EXPECT_LT(p.field_stats.max_index_residual, 1e-6) << f;
+  }
+}
+
+TEST(Cross_field, fandisk_field_is_aligned_with_its_sharp_edges)
+{
+  if(!have_shared()) GTEST_SKIP();
+  Mesh m;
+  ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/fandisk.off", m), SSP::OK);
+  Pipeline p(m, true, false);
+  const std::size_t n_sharp = SSP::detect_sharp_edges(m, 60., p.sharp);
+  EXPECT_GT(n_sharp, 600u);
+  EXPECT_GT(p.field_stats.constrained_faces, 1000u);
+  // on every face beside a sharp edge, the cross contains the edge's direction (for the
+  // longest sharp edge of the face; fandisk's faces have one)
+  SSP::internal::Mesh_indexing<Mesh> idx(m);
+  SSP::internal::Face_geometry<Mesh, decltype(m.points())> geo(idx, m.points());
+  double worst = 0.;
+  std::size_t checked = 0;
+  for(Face f : faces(m))
+  {
+    int sharp_edges = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) sharp_edges += get(p.sharp, edge(h, m));
+    if(sharp_edges != 1) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    {
+      if(!get(p.sharp, edge(h, m))) continue;
+      const double d = get(p.angle, f) - geo.halfedge_angle[idx.h(h)];
+      const double r = std::remainder(d, M_PI / 2);
+      worst = (std::max)(worst, std::abs(r));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500u);
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Cut_graph, generated_meshes_are_cut_into_one_disk)
+{
+  {
+    Mesh m;
+    ssp_test::make_cube(m, 4);
+    Pipeline p(m);
+    expect_valid_cut(p, "cube");
+  }
+  {
+    Mesh m;
+    ssp_test::make_torus(m, 6., 1., 120, 20);
+    Pipeline p(m);
+    expect_valid_cut(p, "torus");
+    EXPECT_GT(p.cut_stats.loop_edges, 0u);
+  }
+  {
+    Mesh m;
+    ssp_test::make_torus(m, 3., 1., 60, 20);
+    Pipeline p(m);
+    expect_valid_cut(p, "fat torus");
+  }
+  {
+    Mesh m;
+    ssp_test::make_square(m, 10);
+    Pipeline p(m);
+    expect_valid_cut(p, "square");
+    EXPECT_EQ(p.cut_stats.seam_edges, 0u);  // a disk whose cones are on the boundary needs no cut
+  }
+  {
+    Mesh m;
+    ssp_test::make_cylinder(m, 30, 10);
+    Pipeline p(m);
+    expect_valid_cut(p, "cylinder");
+    EXPECT_GT(p.cut_stats.seam_edges, 0u);  // the two boundary loops must be joined
+  }
+}
+
+TEST(Cut_graph, shared_meshes_are_cut_into_one_disk_with_exact_seamless_space)
+{
+  if(!have_shared()) GTEST_SKIP();
+  // genus 0 to 133, closed and with up to 11 boundary loops, under 40k faces
+  const char* files[] = {"eight.off", "helmet.off", "hand_lowres.obj", "sh1.stl", "couplingdown.off", "torus.obj",
+                         "elephant.off", "knot1.off", "holes.off", "fertility.off", "mech-holes-shark.off",
+                         "fandisk.off", "cheese.off", "camelhead.off", "holes3.obj", "beetle.off", "boot.obj"};
+  for(const char* f : files)
+  {
+    Mesh m;
+    ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/" + f, m), SSP::OK) << f;
+    Pipeline p(m);
+    expect_valid_cut(p, f);
+  }
+}
+
+TEST(Seamless_space, matches_cgal_seam_mesh)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 30, 12);
+  Pipeline p(m);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  typedef CGAL::Seam_mesh<Mesh, Mesh::Property_map<Edge, bool>, Mesh::Property_map<Vertex, bool>> Seam_mesh;
+  auto sem = m.add_property_map<Edge, bool>("e:sm_seam", false).first;
+  auto svm = m.add_property_map<Vertex, bool>("v:sm_seam", false).first;
+  Seam_mesh sm(m, sem, svm);
+  EXPECT_EQ(SSP::add_seams(sm, m, p.seam), p.cut_stats.seam_edges);
+  EXPECT_EQ(num_vertices(sm), p.space.wedge_count());
+  // two corners are the same Seam_mesh vertex exactly when they are the same wedge
+  std::map<std::size_t, Seam_mesh::vertex_descriptor> seen;
+  for(auto h : halfedges(m))
+  {
+    if(is_border(h, m)) continue;
+    const auto v = target(Seam_mesh::halfedge_descriptor(h), sm);
+    auto it = seen.find(p.space.wedge(h));
+    if(it == seen.end()) seen[p.space.wedge(h)] = v;
+    else EXPECT_TRUE(it->second == v);
+  }
+  EXPECT_EQ(seen.size(), p.space.wedge_count());
+}
+
+TEST(Seamless_space, rejects_cuts_that_are_not_a_disk_or_miss_a_cone)
+{
+  {
+    Mesh m;
+    ssp_test::make_torus(m, 6., 1., 60, 12);
+    Pipeline p(m, false, false);
+    SSP::Seamless_space<Mesh> space;
+    EXPECT_EQ(space.build(m, p.seam, p.angle, p.matching), SSP::ERROR_NOT_A_TOPOLOGICAL_DISK);  // no cut
+    EXPECT_NE(space.message().find("Euler"), std::string::npos);
+  }
+  {
+    Mesh m;
+    ssp_test::make_cube(m, 3);
+    Pipeline p(m, true, false);
+    // one cut edge makes the cube a disk, but seven cones are off the cut
+    put(p.seam, *edges(m).begin(), true);
+    SSP::Seamless_space<Mesh> space;
+    EXPECT_EQ(space.build(m, p.seam, p.angle, p.matching), SSP::ERROR_WRONG_PARAMETER);
+  }
+}
+
+TEST(Seamless_space, frames_glue_exactly_on_the_cube)
+{
+  // On the cube the field is parallel on each face and every face can be mapped by its frame
+  // exactly: the per-face maps J = A_f must be compatible with the seam rotations. Check it
+  // across every seam edge: the edge's UV vector by the frame on one side, rotated, equals
+  // the one on the other side.
+  Mesh m;
+  ssp_test::make_cube(m, 3);
+  Pipeline p(m);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  SSP::internal::Mesh_indexing<Mesh> idx(m);
+  SSP::internal::Face_geometry<Mesh, decltype(m.points())> geo(idx, m.points());
+  std::size_t checked = 0;
+  for(Edge e : edges(m))
+  {
+    const auto h = halfedge(e, m), o = opposite(h, m);
+    const double len = geo.edge_length[idx.e(e)];
+    auto uv = [&](Mesh::Halfedge_index c, double sign) {  // UV vector of edge e seen from face(c)
+      const Eigen::Vector2d d = sign * len * Eigen::Vector2d(std::cos(geo.halfedge_angle[idx.h(c)]),
+                                                               std::sin(geo.halfedge_angle[idx.h(c)]));
+      return Eigen::Vector2d(p.space.frame(idx.f(face(c, m))) * d);
+    };
+    const Eigen::Vector2d a = uv(h, 1.), b = uv(o, -1.);  // both along source(h) -> target(h)
+    if(!get(p.seam, e))
+      EXPECT_LT((a - b).norm(), 1e-12 * len);
+    else
+    {
+      // find the seam's rotation from the space's seam list: uv(q2)-uv(p2) = R^k (uv(q1)-uv(p1))
+      bool found = false;
+      for(const auto& s : p.space.seam_edges())
+        if((s.q1 == p.space.wedge(h) && s.p1 == p.space.wedge(prev(h, m))) ||
+           (s.q1 == p.space.wedge(o) && s.p1 == p.space.wedge(prev(o, m))))
+        {
+          const bool same = (s.q1 == p.space.wedge(h));
+          const Eigen::Vector2d d1 = same ? a : -b, d2 = same ? b : -a;
+          const Eigen::Matrix2d R = SSP::quarter_turn_rotation(s.rotation);
+          EXPECT_LT((d2 - R * d1).norm(), 1e-12 * len);
+          found = true;
+          ++checked;
+          break;
+        }
+      EXPECT_TRUE(found);
+    }
+  }
+  EXPECT_GT(checked, 0u);
+}
