@@ -31,3 +31,8 @@ add_executable(test_field_cut test_field_cut.cpp)
 target_link_libraries(test_field_cut PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main)
 target_compile_definitions(test_field_cut PRIVATE CGAL_DEBUG SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
 gtest_discover_tests(test_field_cut DISCOVERY_TIMEOUT 60)
+
+add_executable(test_layout test_layout.cpp)
+target_link_libraries(test_layout PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main)
+target_compile_definitions(test_layout PRIVATE CGAL_DEBUG SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+gtest_discover_tests(test_layout DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

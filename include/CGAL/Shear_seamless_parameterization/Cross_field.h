@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -55,6 +56,10 @@ struct Cross_field_statistics
   double max_boundary_index_residual = 0.;
   int power_iterations = 0;           ///< inverse power iterations done (0 with constraints: one solve)
   double field_seconds = 0.;          ///< time of the field solve
+  /// quarter turns of index moved off unrealizable cones (interior index >= 4, boundary >= 2)
+  std::size_t repaired_quarter_turns = 0;
+  /// pairs of adjacent cones of opposite signs cancelled (with `cancel_adjacent_cones`)
+  std::size_t cancelled_cone_pairs = 0;
   double matching_seconds = 0.;       ///< time of matchings and cones
 };
 
@@ -326,7 +331,8 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
 template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class VertexIndexMap>
 Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face_angle,
                                        EdgeMatchingMap matching, VertexIndexMap cone_index,
-                                       Cross_field_statistics* statistics = nullptr)
+                                       Cross_field_statistics* statistics = nullptr,
+                                       bool cancel_adjacent_cones = true)
 {
   const auto t0 = std::chrono::steady_clock::now();
   const auto vpm = get(CGAL::vertex_point, tm);
@@ -353,6 +359,7 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   std::size_t cones = 0;
   int sum = 0;
   double max_residual = 0., max_boundary_residual = 0.;
+  std::vector<int> index_of(idx.vertex_list.size(), 0);
   for(auto v : vertices(tm))
   {
     // walk the faces around v clockwise: h_{i+1} = opposite(next(h_i)), crossing next(h_i)
@@ -381,9 +388,76 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     const int index = int(std::lround(real_index));
     double& residual = on_border ? max_boundary_residual : max_residual;
     residual = (std::max)(residual, std::abs(real_index - index));
-    put(cone_index, v, index);
-    sum += index;
-    if(index != 0) ++cones;
+    index_of[idx.v(v)] = index;
+  }
+  // Cones that no layout can realize: an interior index >= 4 means a cone angle <= 0, a
+  // boundary index >= 2 a boundary angle <= 0. They appear at spikes and slivers of bad
+  // triangulations (a vertex whose angle defect is close to 2 pi). Move the excess to a
+  // neighbour, one quarter turn at a time, by changing the matching of the edge between them
+  // (m -= 1 on the halfedge from v to w lowers v's index by one and raises w's by one).
+  auto move_quarter_turn = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                               std::size_t vi, std::size_t wi) {
+    const std::size_t ei = idx.e(edge(h, tm));
+    const int k = m[idx.h(h)] - 1;
+    m[idx.h(h)] = k;
+    m[idx.h(opposite(h, tm))] = -k;
+    const int km = idx.is_canonical(h) ? k : -k;
+    put(matching, idx.edge_list[ei], ((km % 4) + 4) % 4);
+    --index_of[vi];
+    ++index_of[wi];
+  };
+  std::size_t repaired = 0;
+  auto limit = [&](std::size_t vi) { return is_border(idx.vertex_list[vi], tm) ? 1 : 3; };
+  for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
+  {
+    while(index_of[vi] > limit(vi))
+    {
+      typename boost::graph_traits<TriangleMesh>::halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
+      int best_cost = std::numeric_limits<int>::max();
+      for(auto h : CGAL::halfedges_around_source(idx.vertex_list[vi], tm))
+      {
+        if(is_border(edge(h, tm), tm)) continue;
+        const std::size_t wi = idx.v(target(h, tm));
+        const int after = index_of[wi] + 1;
+        if(after > limit(wi)) continue;
+        const int cost = std::abs(after) - std::abs(index_of[wi]) + (is_border(idx.vertex_list[wi], tm) ? 2 : 0);
+        if(cost < best_cost) { best_cost = cost; best = h; }
+      }
+      if(best == boost::graph_traits<TriangleMesh>::null_halfedge()) break;
+      move_quarter_turn(best, vi, idx.v(target(best, tm)));
+      ++repaired;
+    }
+  }
+  // Adjacent cones of opposite signs (typical of noisy or coarse regions) are cancelled the same
+  // way when `cancel_adjacent_cones` is set: both become regular, and the field turns by a
+  // quarter across the edge between them instead.
+  std::size_t cancelled = 0;
+  if(cancel_adjacent_cones)
+  {
+    bool changed = true;
+    while(changed)
+    {
+      changed = false;
+      for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+      {
+        const auto e = idx.edge_list[ei];
+        if(is_border(e, tm)) continue;
+        auto h = halfedge(e, tm);  // from source (v) to target (w)
+        std::size_t vi = idx.v(source(h, tm)), wi = idx.v(target(h, tm));
+        if(is_border(idx.vertex_list[vi], tm) || is_border(idx.vertex_list[wi], tm)) continue;
+        if(index_of[vi] < 0 && index_of[wi] > 0) { h = opposite(h, tm); std::swap(vi, wi); }
+        if(!(index_of[vi] > 0 && index_of[wi] < 0)) continue;
+        move_quarter_turn(h, vi, wi);
+        ++cancelled;
+        changed = true;
+      }
+    }
+  }
+  for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
+  {
+    put(cone_index, idx.vertex_list[vi], index_of[vi]);
+    sum += index_of[vi];
+    if(index_of[vi] != 0) ++cones;
   }
   if(statistics != nullptr)
   {
@@ -391,6 +465,8 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     statistics->index_sum = sum;
     statistics->max_index_residual = max_residual;
     statistics->max_boundary_index_residual = max_boundary_residual;
+    statistics->repaired_quarter_turns = repaired;
+    statistics->cancelled_cone_pairs = cancelled;
     statistics->matching_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return OK;

@@ -281,6 +281,12 @@ public:
   /// returns a sentence about the last `build()`
   const std::string& message() const { return m_message; }
 
+  /// the expression of one wedge in the free unknowns: pairs (column `j` of `y` in complex
+  /// numbering, coefficient `c`): `uv_w = sum c (y_{2j} + i y_{2j+1})`
+  typedef std::vector<std::pair<std::size_t, std::complex<double>>> Terms;
+  /// returns the expression of wedge `w` (empty for the pinned wedge)
+  const Terms& terms(std::size_t w) const { return m_terms[w]; }
+
   /// returns the largest seamlessness residual of `x` over all seam edges,
   /// `|uv(q2) - uv(p2) - R^k (uv(q1) - uv(p1))|`, divided by the largest `|uv|`
   double seam_residual(const Eigen::VectorXd& x) const
@@ -406,10 +412,12 @@ private:
       if(c.real() != 0.) { triplets.emplace_back(r, k, c.real()); triplets.emplace_back(r + 1, k + 1, c.real()); }
       if(c.imag() != 0.) { triplets.emplace_back(r, k + 1, -c.imag()); triplets.emplace_back(r + 1, k, c.imag()); }
     };
+    m_terms.assign(n, Terms());
     for(std::size_t w = 0; w < n; ++w)
     {
-      if(!eliminated[w]) put_block(w, column[w], 1.);
-      else for(const auto& t : expr[w]) put_block(w, column[t.first], t.second);
+      if(!eliminated[w]) m_terms[w].emplace_back(column[w], Complex(1.));
+      else for(const auto& t : expr[w]) m_terms[w].emplace_back(column[t.first], t.second);
+      for(const auto& t : m_terms[w]) put_block(w, t.first, t.second);
     }
     m_T.resize(Eigen::Index(2 * n), Eigen::Index(2 * m_free_count));
     m_T.setFromTriplets(triplets.begin(), triplets.end());
@@ -424,6 +432,7 @@ private:
   std::vector<int> m_comb;
   std::vector<Eigen::Matrix2d> m_frames;
   std::vector<Seam_edge> m_seams;
+  std::vector<Terms> m_terms;
   Sparse_matrix m_T;
   double m_seconds = 0.;
   std::string m_message;

@@ -1,0 +1,185 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_NEWTON_OPTIMIZER_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_NEWTON_OPTIMIZER_H
+
+#include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// Options of `Newton_optimizer`.
+struct Newton_options
+{
+  int max_iterations = 100;            ///< iteration limit
+  double gradient_tolerance = 1e-6;    ///< stop when `|grad E| <= tol * max(1, |grad E_0|)`
+  double energy_tolerance = 1e-9;      ///< stop when the relative energy decrease is below this
+  double step_tolerance = 1e-9;        ///< stop when `|dx| <= tol * |x|`
+  bool foldover_free = true;           ///< restrict steps so no face's `det J` reaches 0
+  double injective_step_fraction = 0.9;  ///< start the line search at this fraction of the injective bound
+  double armijo = 1e-4;                ///< sufficient decrease constant
+  int max_backtracks = 50;             ///< halvings of the step before giving up
+  double regularization = 1e-9;        ///< relative diagonal regularization of the Hessian
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// What one Newton iteration did.
+struct Newton_iteration
+{
+  int iteration = 0;            ///< iteration number, from 1
+  double energy = 0.;           ///< energy after the step
+  double gradient_norm = 0.;    ///< gradient norm before the step
+  double step = 0.;             ///< accepted step length (1 = full Newton step)
+  double max_step = 0.;         ///< injective bound of the step (infinity without the foldover-free search)
+  double hessian_seconds = 0.;  ///< element evaluation and assembly
+  double solve_seconds = 0.;    ///< numeric factorization and solve
+  double line_search_seconds = 0.;  ///< line search
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// What `Newton_optimizer::minimize()` did.
+struct Newton_report
+{
+  Error_code code = OK;               ///< `OK` or what failed
+  int iterations = 0;                 ///< iterations done
+  double initial_energy = 0.;         ///< energy at the start
+  double final_energy = 0.;           ///< energy at the end
+  double analysis_seconds = 0.;       ///< symbolic analysis of the Hessian pattern (once)
+  double total_seconds = 0.;          ///< total time
+  std::vector<Newton_iteration> history;  ///< one entry per iteration
+  const char* stop_reason = "";       ///< why it stopped
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// Projected Newton (Teran et al. 2005) over the unknowns `y` of a `Seamless_problem`, with the
+/// foldover-free line search of Smith and Schaefer 2015 and Armijo backtracking.
+///
+/// Per iteration: per-face gradients and PSD-projected J-space Hessians from the energy policy,
+/// pulled back to the face's UVs and scattered into the fixed pattern of the Hessian in `y`;
+/// one numeric factorization (the symbolic analysis is done once); the Newton direction; the
+/// largest step before some face's `det J` reaches zero; backtracking until the energy
+/// decreases enough. Starting from a locally injective map, every iterate is locally injective.
+/// \tparam Energy a model of `SeamlessEnergy` with face terms (e.g. a `Weighted_sum`)
+/// \tparam SolverTraits a model of `NewtonSolverTraits`
+template <class Energy, class SolverTraits = Eigen_LDLT_solver_traits>
+class Newton_optimizer
+{
+public:
+  /// called after every iteration; return false to stop
+  typedef std::function<bool(const Newton_iteration&)> Callback;
+
+  /// creates it with options (the solver is default-constructed: factorizations do not copy)
+  explicit Newton_optimizer(const Newton_options& options = Newton_options()) : m_options(options) {}
+
+  /// returns the solver
+  SolverTraits& solver() { return m_solver; }
+
+  /// returns the options
+  Newton_options& options() { return m_options; }
+
+  /// minimizes `E` over `y`, starting from `y` (which must have finite energy, i.e. be
+  /// locally injective for barrier energies), and writes the result into `y`
+  template <class TriangleMesh>
+  Newton_report minimize(const Seamless_problem<TriangleMesh>& problem, const Energy& E, Eigen::VectorXd& y,
+                         const Callback& callback = Callback())
+  {
+    typedef std::chrono::steady_clock Clock;
+    auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    const auto t_start = Clock::now();
+    Newton_report report;
+    Eigen::VectorXd g;
+    typename Seamless_problem<TriangleMesh>::Matrix H;
+    {
+      const auto t0 = Clock::now();
+      if(!m_solver.analyze_pattern(problem.pattern())) { report.code = ERROR_SOLVER_FAILED; return report; }
+      report.analysis_seconds = seconds(t0);
+    }
+    double e = problem.energy(E, y);
+    report.initial_energy = report.final_energy = e;
+    if(!(e < std::numeric_limits<double>::infinity()))
+    {
+      report.code = ERROR_FLIPPED_FACES;
+      report.stop_reason = "the start has infinite energy";
+      return report;
+    }
+    double g0 = -1.;
+    for(int it = 1; it <= m_options.max_iterations; ++it)
+    {
+      Newton_iteration rec;
+      rec.iteration = it;
+      auto t0 = Clock::now();
+      problem.evaluate(E, y, g, H, m_options.regularization);
+      rec.hessian_seconds = seconds(t0);
+      rec.gradient_norm = g.norm();
+      if(g0 < 0.) g0 = rec.gradient_norm;
+      if(rec.gradient_norm <= m_options.gradient_tolerance * (std::max)(1., g0))
+      {
+        report.stop_reason = "gradient norm";
+        break;
+      }
+      t0 = Clock::now();
+      Eigen::VectorXd p;
+      bool ok = m_solver.factorize(H) && m_solver.solve(-g, p);
+      for(double reg = 1e-6; !ok && reg < 1.; reg *= 100.)  // rare: numerically indefinite
+      {
+        problem.evaluate(E, y, g, H, reg);
+        ok = m_solver.factorize(H) && m_solver.solve(-g, p);
+      }
+      rec.solve_seconds = seconds(t0);
+      if(!ok) { report.code = ERROR_SOLVER_FAILED; report.stop_reason = "factorization failed"; break; }
+      t0 = Clock::now();
+      const Eigen::VectorXd x = problem.x(y), dx = problem.x(p);
+      double t = 1.;
+      rec.max_step = std::numeric_limits<double>::infinity();
+      if(m_options.foldover_free)
+      {
+        rec.max_step = problem.max_injective_step(x, dx, std::numeric_limits<double>::infinity());
+        t = (std::min)(1., m_options.injective_step_fraction * rec.max_step);
+      }
+      const double slope = g.dot(p);
+      double e_new = e;
+      bool accepted = false;
+      for(int k = 0; k < m_options.max_backtracks; ++k, t *= 0.5)
+      {
+        e_new = problem.energy(E, y + t * p);
+        if(e_new <= e + m_options.armijo * t * slope) { accepted = true; break; }
+      }
+      rec.line_search_seconds = seconds(t0);
+      if(!accepted) { report.stop_reason = "line search found no decrease"; break; }
+      y += t * p;
+      rec.step = t;
+      rec.energy = e_new;
+      report.history.push_back(rec);
+      report.iterations = it;
+      const double decrease = e - e_new;
+      e = e_new;
+      report.final_energy = e;
+      if(callback && !callback(rec)) { report.stop_reason = "callback"; break; }
+      if(decrease <= m_options.energy_tolerance * std::abs(e)) { report.stop_reason = "energy change"; break; }
+      if(t * dx.norm() <= m_options.step_tolerance * (std::max)(x.norm(), 1e-300)) { report.stop_reason = "UV change"; break; }
+      if(it == m_options.max_iterations) report.stop_reason = "iteration limit";
+    }
+    report.total_seconds = seconds(t_start);
+    return report;
+  }
+
+private:
+  Newton_options m_options;
+  SolverTraits m_solver;
+};
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_NEWTON_OPTIMIZER_H

@@ -1,0 +1,163 @@
+// Initial layout (Poisson + untangling) and the Newton optimizer on real and generated meshes.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
+#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/distortion.h>
+
+#include "generated_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace SSP = CGAL::Shear_seamless_parameterization;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex;
+typedef Mesh::Edge_index Edge;
+typedef Mesh::Face_index Face;
+
+namespace {
+
+const std::string shared_dir = SSP_SHARED_MESH_DIR;
+bool have_shared() { return std::ifstream(shared_dir + "/README.md").good(); }
+
+struct Layout_run
+{
+  Mesh& m;
+  Mesh::Property_map<Edge, bool> sharp, seam;
+  Mesh::Property_map<Face, double> angle;
+  Mesh::Property_map<Edge, int> matching;
+  Mesh::Property_map<Vertex, int> cone;
+  SSP::Cross_field_statistics field;
+  SSP::Seamless_space<Mesh> space;
+  std::unique_ptr<SSP::Seamless_problem<Mesh>> problem;
+  SSP::Initial_layout_statistics stats;
+  SSP::Error_code code = SSP::OK;
+  Eigen::VectorXd y;
+
+  explicit Layout_run(Mesh& mesh) : m(mesh)
+  {
+    sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+    seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+    angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+    matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+    cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+    SSP::detect_sharp_edges(m, 60., sharp);
+    SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field);
+    SSP::compute_matchings_and_cones(m, angle, matching, cone, &field);
+    SSP::compute_cut_graph(m, cone, sharp, seam);
+    EXPECT_EQ(space.build(m, seam, angle, matching), SSP::OK) << space.message();
+    problem.reset(new SSP::Seamless_problem<Mesh>(m, space));
+    code = SSP::compute_initial_layout(*problem, y, SSP::Initial_layout_options(), &stats);
+  }
+};
+
+} // namespace
+
+TEST(Initial_layout, cube_layout_is_exactly_the_frames)
+{
+  Mesh m;
+  ssp_test::make_cube(m, 4);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  EXPECT_EQ(r.stats.flipped_after_poisson, 0u);
+  const Eigen::VectorXd x = r.problem->x(r.y);
+  for(std::size_t i = 0; i < r.problem->face_count(); ++i)
+    EXPECT_LT((r.problem->jacobian(i, x) - r.problem->data(i).frame).norm(), 1e-9);
+  const SSP::Layout_check c = SSP::check_layout(m, *r.problem, x, r.cone);
+  EXPECT_EQ(c.flipped_faces, 0u);
+  EXPECT_EQ(c.angle_sum_failures, 0u);
+}
+
+TEST(Initial_layout, shared_meshes_under_40k_faces)
+{
+  if(!have_shared()) GTEST_SKIP();
+  const char* files[] = {"eight.off", "helmet.off", "hand_lowres.obj", "spot_low_resolution.obj", "sh1.stl",
+                         "couplingdown.off", "torus.obj", "rocker-arm2500.obj", "elephant.off", "knot1.off",
+                         "holes.off", "fertility.off", "mech-holes-shark.off", "decimated-max.obj", "fandisk.off",
+                         "cup_input_simple_10000.off", "camelhead.off", "mannequin-devil.off", "holes3.obj",
+                         "beetle.off", "boot.obj"};
+  std::printf("| mesh | #faces | #cones | flipped after Poisson | after stiffening (rounds) | after untangling | angle-sum failures | Poisson+stiffening s | untangling s |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for(const char* f : files)
+  {
+    Mesh m;
+    ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/" + f, m), SSP::OK) << f;
+    Layout_run r(m);
+    const Eigen::VectorXd x = r.problem->x(r.y);
+    const SSP::Layout_check c = SSP::check_layout(m, *r.problem, x, r.cone);
+    std::printf("| %s | %zu | %zu | %zu | %zu (%d) | %zu | %zu | %.3f | %.3f |\n", f, std::size_t(num_faces(m)), r.field.cones,
+                r.stats.flipped_after_poisson, r.stats.flipped_after_stiffening, r.stats.stiffening_rounds,
+                r.stats.flipped_after_untangling, c.angle_sum_failures,
+                r.stats.poisson_seconds, r.stats.untangling_seconds);
+    EXPECT_EQ(r.code, SSP::OK) << f;
+    EXPECT_EQ(c.flipped_faces, 0u) << f;             // exact predicate
+    EXPECT_LT(r.stats.seam_residual, 1e-12) << f;
+    EXPECT_EQ(c.angle_sum_failures, 0u) << f;
+  }
+}
+
+TEST(Newton_optimizer, energy_decreases_and_maps_stay_injective)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 60, 20);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  const Energy E({10., 1.});
+  SSP::Newton_optimizer<Energy> newton;
+  double previous = r.problem->energy(E, r.y);
+  bool monotone = true, injective = true;
+  Eigen::VectorXd y = r.y;
+  const SSP::Newton_report rep = newton.minimize(*r.problem, E, y, [&](const SSP::Newton_iteration& it) {
+    monotone = monotone && it.energy <= previous;
+    previous = it.energy;
+    injective = injective && r.problem->flipped_faces(r.problem->x(y)) == 0;
+    return true;
+  });
+  EXPECT_EQ(rep.code, SSP::OK);
+  EXPECT_GT(rep.iterations, 2);
+  EXPECT_TRUE(monotone);
+  EXPECT_LT(rep.final_energy, rep.initial_energy);
+  const Eigen::VectorXd x = r.problem->x(y);
+  EXPECT_EQ(SSP::check_layout(m, *r.problem, x, r.cone).flipped_faces, 0u);
+  EXPECT_LT(r.space.seam_residual(x), 1e-12);
+}
+
+TEST(Newton_optimizer, flat_square_iso_optimum_is_an_isometry)
+{
+  Mesh m;
+  ssp_test::make_square(m, 8);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  // start from a distorted but injective map: stretch the Poisson layout
+  Eigen::VectorXd y = r.y;
+  for(Eigen::Index i = 0; i < y.size(); i += 2) y[i] *= 1.7;
+  typedef SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy> Energy;
+  SSP::Newton_optimizer<Energy> newton;
+  const SSP::Newton_report rep = newton.minimize(*r.problem, Energy({1.}), y);
+  EXPECT_EQ(rep.code, SSP::OK);
+  std::vector<Eigen::Matrix2d> J;
+  std::vector<double> A;
+  const Eigen::VectorXd x = r.problem->x(y);
+  for(std::size_t i = 0; i < r.problem->face_count(); ++i)
+  {
+    J.push_back(r.problem->jacobian(i, x));
+    A.push_back(r.problem->triangle(i).area());
+  }
+  const SSP::Distortion_report d = SSP::measure_distortion(J, A);
+  EXPECT_LT(d.theta_stats.max, 1e-3);
+  EXPECT_NEAR(d.tau_stats.mean, 1.0, 1e-4);
+  EXPECT_NEAR(rep.final_energy, 4.0, 1e-6);
+}
