@@ -1,140 +1,211 @@
-// ssp_parameterize: the package's main program.
-//
-// Current stage (foundation): parameterizes a disk-topology mesh with CGAL's LSCM and prints
-// the paper's distortion measures (theta, tau, k) of that map: the baseline the seamless,
-// shear-reduced pipeline has to beat. Later stages replace LSCM by the full pipeline.
+// ssp_parameterize: the package's main program. Seamless parametrization with low shear
+// distortion of a triangle mesh: cross field, cones, cut, initial layout, projected Newton on
+// lambda E_shear + E_reg, and the paper's statistics.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/parameterize.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 
-#include <CGAL/Shear_seamless_parameterization.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
+#include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
-#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef Kernel::Point_2 Point_2;
-typedef Kernel::Point_3 Point_3;
-typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
-typedef boost::graph_traits<Surface_mesh>::vertex_descriptor vertex_descriptor;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Surface_mesh;
 typedef boost::graph_traits<Surface_mesh>::halfedge_descriptor halfedge_descriptor;
 
 namespace SSP = CGAL::Shear_seamless_parameterization;
-namespace SMP = CGAL::Surface_mesh_parameterization;
 
 static void usage(std::ostream& out)
 {
-  out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj]\n"
-         "  INPUT  a disk-topology triangle mesh (OFF, OBJ, PLY, STL); default: "
-      << SSP_DEFAULT_MESH << "\n"
-         "  -o     write the mesh with per-corner UVs as OBJ\n"
-         "Prints the area-weighted shear (theta, degrees), isometric (tau) and conformal (k)\n"
-         "distortion of CGAL's LSCM map of the mesh (the baseline of the seamless pipeline).\n";
+  out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame] [--shear-weight W]\n"
+         "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet]\n"
+         "  INPUT            a triangle mesh (OFF, OBJ, PLY, STL); default: " << SSP_DEFAULT_MESH << "\n"
+         "  -o FILE          write the mesh with per-corner UVs (v, vt, f v/vt) in the input's order\n"
+         "  --energy E       regularization: iso (symmetric Dirichlet, default), mips, frame\n"
+         "  --shear-weight W weight lambda of the shear energy (default 10; 0 = no shear term)\n"
+         "  --json FILE      write the statistics as JSON\n"
+         "  --max-iterations N  Newton iteration limit (default 100)\n"
+         "  --compare        run E_reg alone and lambda E_shear + E_reg from the same start, side by side\n"
+         "  --quiet          no per-iteration lines\n";
 }
 
-static void print_row(const char* name, const SSP::Distortion_statistics& s, int precision)
+struct Run
 {
-  std::cout << "  " << std::left << std::setw(8) << name << std::right << std::fixed
-            << std::setprecision(precision) << std::setw(10) << s.mean << std::setw(12) << s.max
-            << "\n";
+  std::string label;
+  SSP::Parameterization_report report;
+};
+
+static std::string json_of(const std::string& input, const Run& run)
+{
+  const SSP::Parameterization_report& r = run.report;
+  auto num = [](double v) {
+    std::ostringstream s;
+    if(std::isfinite(v)) s << std::setprecision(10) << v; else s << "null";
+    return s.str();
+  };
+  double hess = 0., solve = 0., ls = 0.;
+  for(const auto& it : r.newton.history) { hess += it.hessian_seconds; solve += it.solve_seconds; ls += it.line_search_seconds; }
+  const double n = double((std::max<std::size_t>)(r.newton.history.size(), 1));
+  std::ostringstream o;
+  o << "{\"mesh\": \"" << input << "\", \"configuration\": \"" << run.label << "\", \"faces\": " << r.topology.faces
+    << ", \"vertices\": " << r.topology.vertices << ", \"genus\": " << r.topology.genus
+    << ", \"boundary_loops\": " << r.topology.boundary_loops << ", \"cones\": " << r.field.cones
+    << ", \"seam_edges\": " << r.cut.seam_edges << ", \"theta_mean\": " << num(r.distortion.theta_stats.mean)
+    << ", \"theta_max\": " << num(r.distortion.theta_stats.max) << ", \"tau_mean\": " << num(r.distortion.tau_stats.mean)
+    << ", \"k_mean\": " << num(r.distortion.k_stats.mean) << ", \"xi_mean\": " << num(r.distortion.xi_stats.mean)
+    << ", \"flipped_faces\": " << r.flipped_faces << ", \"seam_residual\": " << num(r.seam_residual)
+    << ", \"iterations\": " << r.newton.iterations << ", \"hessian_seconds_per_iteration\": " << num(hess / n)
+    << ", \"solve_seconds_per_iteration\": " << num(solve / n) << ", \"line_search_seconds_per_iteration\": " << num(ls / n)
+    << ", \"field_seconds\": " << num(r.field_seconds) << ", \"cut_seconds\": " << num(r.cut_seconds)
+    << ", \"space_seconds\": " << num(r.space_seconds) << ", \"layout_seconds\": " << num(r.layout_seconds)
+    << ", \"optimization_seconds\": " << num(r.optimization_seconds) << ", \"total_seconds\": " << num(r.total_seconds)
+    << "}";
+  return o.str();
+}
+
+static bool write_atomically(const std::string& name, const std::string& content)
+{
+  const std::string tmp = name + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if(!(out << content << "\n")) { out.close(); std::remove(tmp.c_str()); return false; }
+  }
+  if(std::rename(tmp.c_str(), name.c_str()) != 0) { std::remove(tmp.c_str()); return false; }
+  return true;
 }
 
 int main(int argc, char** argv)
 {
-  std::string input = SSP_DEFAULT_MESH, output;
+  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso";
+  double shear_weight = 10.;
+  int max_iterations = 100;
+  bool compare = false, quiet = false;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    auto value = [&](const char* what) -> std::string {
+      if(i + 1 >= argc) { std::cerr << "error: " << a << " needs " << what << "\n"; std::exit(EXIT_FAILURE); }
+      return argv[++i];
+    };
     if(a == "-h" || a == "--help") { usage(std::cout); return EXIT_SUCCESS; }
-    else if(a == "-o" && i + 1 < argc) output = argv[++i];
+    else if(a == "-o") output = value("a file name");
+    else if(a == "--json") json = value("a file name");
+    else if(a == "--energy") energy = value("iso, mips or frame");
+    else if(a == "--shear-weight") shear_weight = std::atof(value("a number").c_str());
+    else if(a == "--max-iterations") max_iterations = std::atoi(value("a number").c_str());
+    else if(a == "--compare") compare = true;
+    else if(a == "--quiet") quiet = true;
     else if(!a.empty() && a[0] == '-') { std::cerr << "error: unknown option " << a << "\n"; usage(std::cerr); return EXIT_FAILURE; }
     else input = a;
   }
+  SSP::Parameterization_options options;
+  if(energy == "iso") options.regularizer = SSP::Regularizer::Symmetric_Dirichlet;
+  else if(energy == "mips") options.regularizer = SSP::Regularizer::MIPS;
+  else if(energy == "frame") options.regularizer = SSP::Regularizer::Frame_alignment;
+  else { std::cerr << "error: unknown energy '" << energy << "' (iso, mips or frame)\n"; return EXIT_FAILURE; }
+  if(!(shear_weight >= 0.) || max_iterations < 0)
+  {
+    std::cerr << "error: the shear weight and the iteration limit must be non-negative\n";
+    return EXIT_FAILURE;
+  }
+  options.newton.max_iterations = max_iterations;
+  if(!quiet)
+    options.progress = [](const SSP::Newton_iteration& it) {
+      std::cout << "  it " << std::setw(3) << it.iteration << "  E " << std::setprecision(10) << it.energy
+                << "  |g| " << std::setprecision(3) << it.gradient_norm << "  step " << it.step
+                << "  hess " << it.hessian_seconds << " s  solve " << it.solve_seconds << " s  ls "
+                << it.line_search_seconds << " s" << std::endl;
+      return true;
+    };
 
   Surface_mesh sm;
   std::string message;
-  SSP::Mesh_topology topo;
-  SSP::Error_code code = SSP::read_triangle_mesh(input, sm, &message, &topo);
-  if(code != SSP::OK)
+  if(SSP::read_triangle_mesh(input, sm, &message) != SSP::OK)
   {
     std::cerr << "error: " << input << ": " << message << "\n";
     return EXIT_FAILURE;
   }
-  if(topo.boundary_loops != 1 || topo.genus != 0)
+  auto corner_uv = sm.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+
+  const std::string reg = (energy == "iso") ? "iso" : (energy == "mips" ? "MIPS" : "frame");
+  std::vector<Run> runs;
+  if(compare)
   {
-    std::cerr << "error: " << input << ": " << SSP::get_error_message(SSP::ERROR_NOT_A_TOPOLOGICAL_DISK)
-              << " (genus " << topo.genus << ", " << topo.boundary_loops
-              << " boundary loops); this stage of the program parameterizes disks only\n";
+    Surface_mesh copy = sm;
+    auto uv0 = copy.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
+    SSP::Parameterization_options alone = options;
+    alone.shear_weight = 0.;
+    Run a{reg, {}};
+    if(!quiet) std::cout << reg << ":\n";
+    SSP::parameterize(copy, uv0, alone, &a.report);
+    runs.push_back(a);
+  }
+  Run main_run{shear_weight > 0. ? reg + "+shear" : reg, {}};
+  if(!quiet && compare) std::cout << main_run.label << ":\n";
+  const SSP::Error_code code = SSP::parameterize(sm, corner_uv, options, &main_run.report);
+  runs.push_back(main_run);
+  if(code != SSP::OK)
+  {
+    std::cerr << "error: " << input << ": " << main_run.report.message << "\n";
     return EXIT_FAILURE;
   }
 
-  auto uvmap = sm.add_property_map<vertex_descriptor, Point_2>("v:uv").first;
-  const halfedge_descriptor bhd = CGAL::Polygon_mesh_processing::longest_border(sm).first;
-  const auto t0 = std::chrono::steady_clock::now();
-  typedef SMP::LSCM_parameterizer_3<Surface_mesh> LSCM;
-  const SMP::Error_code smp_code = SMP::parameterize(sm, LSCM(), bhd, uvmap);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if(smp_code != SMP::OK)
+  const SSP::Parameterization_report& r = main_run.report;
+  std::cout << "mesh        " << input << ": " << r.topology.faces << " faces, genus " << r.topology.genus << ", "
+            << r.topology.boundary_loops << " boundary loops\n"
+            << "field       " << r.field.cones << " cones, " << r.field.constrained_faces << " faces aligned to features/boundary\n"
+            << "cut         " << r.cut.seam_edges << " seam edges, " << r.seam_wedges << " UV corners\n"
+            << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
+            << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling << "\n\n";
+  std::cout << "| configuration | theta | tau | k | xi | it | Hess s/it | solve s/it | total s | flipped |\n"
+               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for(const Run& run : runs)
   {
-    std::cerr << "error: LSCM failed (CGAL Surface_mesh_parameterization error " << int(smp_code) << ")\n";
-    return EXIT_FAILURE;
+    const auto& q = run.report;
+    double hess = 0., solve = 0.;
+    for(const auto& it : q.newton.history) { hess += it.hessian_seconds; solve += it.solve_seconds; }
+    const double n = double((std::max<std::size_t>)(q.newton.history.size(), 1));
+    std::cout << std::fixed << "| " << run.label << " | " << std::setprecision(2) << q.distortion.theta_stats.mean
+              << " | " << std::setprecision(3) << q.distortion.tau_stats.mean << " | " << q.distortion.k_stats.mean
+              << " | " << q.distortion.xi_stats.mean << " | " << q.newton.iterations << " | " << hess / n << " | "
+              << solve / n << " | " << std::setprecision(2) << q.total_seconds << " | " << q.flipped_faces << " |\n";
   }
-
-  // Scale the map so that the total UV area equals the surface area (paper, Sec. 6): tau
-  // depends on scale, theta and k do not.
-  std::vector<Eigen::Matrix2d> J;
-  std::vector<double> areas;
-  SSP::face_jacobians(sm, sm.points(), uvmap, J, areas);
-  double surface_area = 0., uv_area = 0.;
-  for(std::size_t i = 0; i < J.size(); ++i)
-  {
-    surface_area += areas[i];
-    uv_area += areas[i] * J[i].determinant();
-  }
-  const double s = (uv_area > 0.) ? std::sqrt(surface_area / uv_area) : 1.;
-  for(auto v : vertices(sm)) put(uvmap, v, Point_2(s * get(uvmap, v).x(), s * get(uvmap, v).y()));
-  for(auto& j : J) j *= s;
-
-  const SSP::Distortion_report r = SSP::measure_distortion(J, areas);
-  std::cout << "mesh      " << input << "\n"
-            << "faces     " << topo.faces << " (vertices " << topo.vertices << ", disk)\n"
-            << "map       CGAL LSCM (two pinned border vertices), " << std::fixed << std::setprecision(3)
-            << seconds << " s, scaled to the surface area\n"
-            << "flipped   " << r.flipped_faces << "\n"
-            << "  measure       mean         max\n";
-  print_row("theta", r.theta_stats, 3);
-  print_row("tau", r.tau_stats, 4);
-  print_row("k", r.k_stats, 4);
-  if(r.flipped_faces > 0)
-  {
-    // LSCM is not locally injective on curved disks: give the measures on the faces it keeps
-    // oriented too, so tau and k say something.
-    std::vector<Eigen::Matrix2d> Jp;
-    std::vector<double> ap;
-    for(std::size_t i = 0; i < J.size(); ++i)
-      if(J[i].determinant() > 0.) { Jp.push_back(J[i]); ap.push_back(areas[i]); }
-    const SSP::Distortion_report rp = SSP::measure_distortion(Jp, ap);
-    std::cout << "  on the " << Jp.size() << " unflipped faces:\n";
-    print_row("theta", rp.theta_stats, 3);
-    print_row("tau", rp.tau_stats, 4);
-    print_row("k", rp.k_stats, 4);
-  }
+  std::cout << "\nseam residual " << std::scientific << std::setprecision(2) << r.seam_residual << std::fixed
+            << ", times: field " << std::setprecision(3) << r.field_seconds << " s, cut " << r.cut_seconds
+            << " s, space " << r.space_seconds << " s, layout " << r.layout_seconds << " s, Newton "
+            << r.optimization_seconds << " s\n";
 
   if(!output.empty())
   {
-    auto corner_uv = [&](halfedge_descriptor h) { return get(uvmap, target(h, sm)); };
-    if(SSP::write_obj_with_uv(output, sm, sm.points(), corner_uv) != SSP::OK)
+    auto uv = [&](halfedge_descriptor h) { return get(corner_uv, h); };
+    if(SSP::write_obj_with_uv(output, sm, sm.points(), uv) != SSP::OK)
     {
       std::cerr << "error: cannot write " << output << "\n";
       return EXIT_FAILURE;
     }
-    std::cout << "wrote     " << output << "\n";
+    std::cout << "wrote " << output << "\n";
+  }
+  if(!json.empty())
+  {
+    std::string text = "[";
+    for(std::size_t i = 0; i < runs.size(); ++i) text += (i ? ",\n " : "") + json_of(input, runs[i]);
+    text += "]";
+    if(!write_atomically(json, text))
+    {
+      std::cerr << "error: cannot write " << json << "\n";
+      if(!output.empty()) std::remove(output.c_str());
+      return EXIT_FAILURE;
+    }
+    std::cout << "wrote " << json << "\n";
   }
   return EXIT_SUCCESS;
 }

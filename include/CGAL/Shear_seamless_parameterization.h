@@ -25,5 +25,11 @@
 #include <CGAL/Shear_seamless_parameterization/Cross_field.h>
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Untangling_energy.h>
+#include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H

@@ -14,18 +14,27 @@ gtest_discover_tests(test_mesh_io DISCOVERY_TIMEOUT 60)
 
 # The main program on its default input and on a shared disk mesh; bad input must fail cleanly.
 if(EXISTS "${SSP_DEFAULT_MESH}")
-  add_test(NAME ssp_parameterize_default COMMAND ssp_parameterize)
-  set_tests_properties(ssp_parameterize_default PROPERTIES PASS_REGULAR_EXPRESSION "theta")
+  add_test(NAME ssp_parameterize_default COMMAND ssp_parameterize --quiet)
+  set_tests_properties(ssp_parameterize_default PROPERTIES PASS_REGULAR_EXPRESSION "\\| iso\\+shear \\|[^\n]*\\| 0 \\|")
 endif()
 if(EXISTS "${SSP_SHARED_MESH_DIR}/camelhead.off")
-  add_test(NAME ssp_parameterize_camelhead COMMAND ssp_parameterize ${SSP_SHARED_MESH_DIR}/camelhead.off)
-  set_tests_properties(ssp_parameterize_camelhead PROPERTIES PASS_REGULAR_EXPRESSION "theta +[0-9.]+ +[0-9.]+")
+  add_test(NAME ssp_parameterize_camelhead COMMAND ssp_parameterize ${SSP_SHARED_MESH_DIR}/camelhead.off --quiet)
+  # the table row of the result, ending with 0 flipped faces
+  set_tests_properties(ssp_parameterize_camelhead PROPERTIES PASS_REGULAR_EXPRESSION "\\| iso\\+shear \\|[^\n]*\\| 0 \\|")
   add_test(NAME ssp_parameterize_rejects_nonmanifold
            COMMAND ssp_parameterize ${SSP_SHARED_MESH_DIR}/nonmanifold/dragon_vrip_res4.ply)
   set_tests_properties(ssp_parameterize_rejects_nonmanifold PROPERTIES WILL_FAIL TRUE)
 endif()
 add_test(NAME ssp_parameterize_rejects_missing_file COMMAND ssp_parameterize /nonexistent/mesh.off)
 set_tests_properties(ssp_parameterize_rejects_missing_file PROPERTIES WILL_FAIL TRUE)
+# bad input leaves no output file behind (the script fails if the program succeeds or a file is left)
+add_test(NAME ssp_parameterize_bad_input_leaves_no_file
+         COMMAND sh -c "rm -f bad_out.obj bad_out.json; printf 'OFF\\n4 1 0\\n0 0 0\\n1 0 0\\n1 1 0\\n0 1 0\\n4 0 1 2 3\\n' > quad.off; if $<TARGET_FILE:ssp_parameterize> quad.off -o bad_out.obj --json bad_out.json; then exit 1; fi; test ! -e bad_out.obj && test ! -e bad_out.json"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME ssp_initial_layout_writes_obj
+         COMMAND sh -c "$<TARGET_FILE:ssp_initial_layout> ${SSP_SHARED_MESH_DIR}/elephant.off -o elephant_init.obj && grep -c '^vt ' elephant_init.obj"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(ssp_initial_layout_writes_obj PROPERTIES PASS_REGULAR_EXPRESSION "16674")
 
 add_executable(test_field_cut test_field_cut.cpp)
 target_link_libraries(test_field_cut PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main)
