@@ -26,11 +26,11 @@ namespace SSP = CGAL::Shear_seamless_parameterization;
 
 static void usage(std::ostream& out)
 {
-  out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame] [--shear-weight W]\n"
+  out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame|smooth] [--shear-weight W]\n"
          "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet]\n"
          "  INPUT            a triangle mesh (OFF, OBJ, PLY, STL); default: " << SSP_DEFAULT_MESH << "\n"
          "  -o FILE          write the mesh with per-corner UVs (v, vt, f v/vt) in the input's order\n"
-         "  --energy E       regularization: iso (symmetric Dirichlet, default), mips, frame\n"
+         "  --energy E       regularization: iso (symmetric Dirichlet, default), mips, frame, smooth\n"
          "  --shear-weight W weight lambda of the shear energy (default 10; 0 = no shear term)\n"
          "  --json FILE      write the statistics as JSON\n"
          "  --max-iterations N  Newton iteration limit (default 100)\n"
@@ -111,7 +111,8 @@ int main(int argc, char** argv)
   if(energy == "iso") options.regularizer = SSP::Regularizer::Symmetric_Dirichlet;
   else if(energy == "mips") options.regularizer = SSP::Regularizer::MIPS;
   else if(energy == "frame") options.regularizer = SSP::Regularizer::Frame_alignment;
-  else { std::cerr << "error: unknown energy '" << energy << "' (iso, mips or frame)\n"; return EXIT_FAILURE; }
+  else if(energy == "smooth") options.regularizer = SSP::Regularizer::Smoothness;
+  else { std::cerr << "error: unknown energy '" << energy << "' (iso, mips, frame or smooth)\n"; return EXIT_FAILURE; }
   if(!(shear_weight >= 0.) || max_iterations < 0)
   {
     std::cerr << "error: the shear weight and the iteration limit must be non-negative\n";
@@ -136,7 +137,7 @@ int main(int argc, char** argv)
   }
   auto corner_uv = sm.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
 
-  const std::string reg = (energy == "iso") ? "iso" : (energy == "mips" ? "MIPS" : "frame");
+  const std::string reg = (energy == "iso") ? "iso" : (energy == "mips" ? "MIPS" : energy);
   std::vector<Run> runs;
   if(compare)
   {

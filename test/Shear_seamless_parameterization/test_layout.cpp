@@ -8,6 +8,7 @@
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
@@ -239,3 +240,39 @@ TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
   EXPECT_NEAR(ra.final_energy, rb.final_energy, 1e-10 * std::abs(ra.final_energy));
 }
 #endif
+
+TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_match_finite_differences)
+{
+  Mesh m;
+  ssp_test::make_cube(m, 3);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  // the same space with hinges
+  SSP::Seamless_problem<Mesh> pb(m, r.space, true);
+  EXPECT_EQ(pb.hinge_count(), num_edges(m));
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Smoothness_energy> Energy;
+  // the Poisson layout of the cube is J = A on every face: the transported Jacobians agree
+  // across every edge, seams included (this checks R_kappa and the seam rotations R_m)
+  EXPECT_LT(pb.energy(Energy({0., 1.}), r.y), 1e-20);
+  // assembled gradient in y against central differences, at a perturbed point
+  const Energy E({10., 1.});
+  Eigen::VectorXd y = r.y;
+  for(Eigen::Index i = 0; i < y.size(); ++i) y[i] += 0.01 * std::sin(1.7 * double(i));
+  Eigen::VectorXd g;
+  SSP::Seamless_problem<Mesh>::Matrix H;
+  pb.evaluate(E, y, g, H, 0.);
+  double worst = 0.;
+  for(Eigen::Index i = 0; i < y.size(); i += 3)
+  {
+    Eigen::VectorXd a = y, b = y;
+    a[i] += 1e-6;
+    b[i] -= 1e-6;
+    worst = (std::max)(worst, std::abs((pb.energy(E, a) - pb.energy(E, b)) / 2e-6 - g[i]));
+  }
+  EXPECT_LT(worst, 1e-6 * (1. + g.norm()));
+  // and Newton drives the smoothness back to zero from there
+  SSP::Newton_optimizer<Energy> newton;
+  const SSP::Newton_report rep = newton.minimize(pb, E, y);
+  EXPECT_EQ(rep.code, SSP::OK);
+  EXPECT_LT(rep.final_energy, 1e-12);
+}

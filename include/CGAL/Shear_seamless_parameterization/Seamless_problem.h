@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/internal/jacobian_invariants.h>
+#include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
 #include <CGAL/Shear_seamless_parameterization/internal/psd_projection.h>
 
 #include <Eigen/Sparse>
@@ -17,14 +18,25 @@
 #include <array>
 #include <complex>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Shear_seamless_parameterization {
+namespace internal {
+
+// whether an energy combination has hinge terms (Weighted_sum::has_hinge_terms), false otherwise
+template <class E, class = void>
+struct has_hinge_terms : std::false_type {};
+template <class E>
+struct has_hinge_terms<E, std::enable_if_t<E::has_hinge_terms>> : std::true_type {};
+
+} // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
 /// The discrete objective of eq. 13 over the free unknowns `y` of a `Seamless_space`:
-/// `E(y) = (1/A) sum_f A_f E(J_f(T y))`. It keeps, per face, the chain rule `J = Q P^-1`
+/// `E(y) = (1/A) sum_f A_f E(J_f(T y))`, plus, for energies with hinge terms (smoothness),
+/// `(1/A) sum_e (A_f1 + A_f2) psi(J_f1, J_f2)` over the interior edges (eq. 12). It keeps, per face, the chain rule `J = Q P^-1`
 /// (`Triangle_jacobian`), the face's three wedges, its target frame, and the positions of its
 /// Hessian entries in a fixed sparse pattern of the Hessian in `y`, so that assembling a new
 /// Hessian is a scatter into a value array (no sorting, no allocation). Only the lower
@@ -32,12 +44,16 @@ namespace Shear_seamless_parameterization {
 template <class TriangleMesh>
 class Seamless_problem
 {
+  struct Hinge;
+
 public:
   /// the matrix type of the Hessian in `y`
   typedef Eigen::SparseMatrix<double> Matrix;
 
-  /// builds it for `tm` and its seamless space
-  Seamless_problem(const TriangleMesh& tm, const Seamless_space<TriangleMesh>& space)
+  /// builds it for `tm` and its seamless space; `with_hinges` adds the interior edges for
+  /// hinge energies (smoothness), whose Hessian couples the two faces of an edge: a denser
+  /// pattern, so only when such an energy will be used
+  Seamless_problem(const TriangleMesh& tm, const Seamless_space<TriangleMesh>& space, bool with_hinges = false)
     : m_space(space)
   {
     const auto vpm = get(CGAL::vertex_point, tm);
@@ -55,11 +71,36 @@ public:
     }
     for(const auto& t : m_triangles) m_weights.push_back(t.area() / m_total_area);
     m_stiffness.assign(m_triangles.size(), 1.);
+    // Hinges (interior edges) for the smoothness energy: J2 is brought into face 1's frame by
+    // R_kappa = R(-transport) and the seam rotation R_m (paper, Appendix C).
+    if(with_hinges)
+    {
+      internal::Mesh_indexing<TriangleMesh> idx(tm);
+      internal::Face_geometry<TriangleMesh, decltype(vpm)> geo(idx, vpm);
+      auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+      for(std::size_t i = 0; i < faces.size(); ++i) put(face_index, faces[i], i);
+      for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+      {
+        const auto e = idx.edge_list[ei];
+        if(is_border(e, tm)) continue;
+        const auto h = halfedge(e, tm);
+        Hinge hg;
+        hg.f1 = get(face_index, face(h, tm));
+        hg.f2 = get(face_index, face(opposite(h, tm), tm));
+        const double t = geo.transport[idx.h(h)];
+        hg.data.R_kappa << std::cos(t), std::sin(t), -std::sin(t), std::cos(t);  // R(-t)
+        hg.data.R_m = quarter_turn_rotation(space.seam_rotation(e));
+        hg.weight = (m_triangles[hg.f1].area() + m_triangles[hg.f2].area()) / m_total_area;
+        m_hinges.push_back(hg);
+      }
+    }
     build_pattern();
   }
 
   /// returns the number of faces
   std::size_t face_count() const { return m_triangles.size(); }
+  /// returns the number of hinges (interior edges; 0 unless built `with_hinges`)
+  std::size_t hinge_count() const { return m_hinges.size(); }
   /// returns the number of unknowns (entries of `y`)
   std::size_t dimension() const { return 2 * m_space.free_count(); }
   /// returns the total surface area
@@ -117,6 +158,16 @@ public:
       if(!(fe < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
       e += weight(i) * fe;
     }
+    if constexpr(internal::has_hinge_terms<Energy>::value)
+      for(const Hinge& hg : m_hinges)
+      {
+        Jacobian_pair p;
+        p.J1 = jacobian(hg.f1, xx);
+        p.J2 = jacobian(hg.f2, xx);
+        const double he = E.evaluate_hinge(p, hg.data, nullptr, nullptr);
+        if(!(he < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+        e += hg.weight * he;
+      }
     return e;
   }
 
@@ -140,7 +191,29 @@ public:
       e += w * fe;
       const Eigen::Matrix<double, 6, 1> gx = w * m_triangles[i].pull_back_gradient(gJ);
       const Eigen::Matrix<double, 6, 6> Hx = w * m_triangles[i].pull_back_hessian(internal::project_to_psd<4>(HJ));
-      scatter(i, gx, Hx, gradient);
+      scatter<3>(m_wedges[i], m_entry_offset[i], gx, Hx, gradient);
+    }
+    if constexpr(internal::has_hinge_terms<Energy>::value)
+    {
+      Eigen::Matrix<double, 8, 1> g8;
+      Eigen::Matrix<double, 8, 8> H8;
+      for(std::size_t k = 0; k < m_hinges.size(); ++k)
+      {
+        const Hinge& hg = m_hinges[k];
+        Jacobian_pair p;
+        p.J1 = jacobian(hg.f1, xx);
+        p.J2 = jacobian(hg.f2, xx);
+        const double he = E.evaluate_hinge(p, hg.data, &g8, &H8);
+        if(!(he < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+        e += hg.weight * he;
+        const Eigen::Matrix<double, 8, 8> P = internal::project_to_psd<8>(H8);
+        Eigen::Matrix<double, 8, 12> D = Eigen::Matrix<double, 8, 12>::Zero();
+        D.template block<4, 6>(0, 0) = m_triangles[hg.f1].DJ();
+        D.template block<4, 6>(4, 6) = m_triangles[hg.f2].DJ();
+        const Eigen::Matrix<double, 12, 1> gx = hg.weight * D.transpose() * g8;
+        const Eigen::Matrix<double, 12, 12> Hx = hg.weight * D.transpose() * P * D;
+        scatter<6>(hinge_wedges(hg), m_hinge_entry_offset[k], gx, Hx, gradient);
+      }
     }
     // tiny relative regularization: the global rotation (and the scale, for scale-invariant
     // energies) is a null direction of the energy
@@ -195,16 +268,15 @@ private:
     return best;
   }
 
-  // For face i, visit its Hessian entries (y-row >= y-col) in a fixed order, calling
-  // f(row, col, a, r, b, s, ca, cb) with corner a, component r, corner b, component s, and the
-  // 2x2 blocks' complex coefficients.
-  template <class F>
-  void for_each_entry(std::size_t i, F&& f) const
+  // For the corners' wedges w (3 for a face, 6 for a hinge), visit the Hessian entries
+  // (y-row >= y-col) in a fixed order, calling f(row, col, a, r, b, s, ca, cb) with corner a,
+  // component r, corner b, component s, and the 2x2 blocks' complex coefficients.
+  template <std::size_t N, class F>
+  void for_each_entry(const std::array<std::size_t, N>& w, F&& f) const
   {
-    const auto& w = m_wedges[i];
-    for(int a = 0; a < 3; ++a)
+    for(int a = 0; a < int(N); ++a)
       for(const auto& ta : m_space.terms(w[a]))
-        for(int b = 0; b < 3; ++b)
+        for(int b = 0; b < int(N); ++b)
           for(const auto& tb : m_space.terms(w[b]))
             for(int r = 0; r < 2; ++r)
               for(int s = 0; s < 2; ++s)
@@ -214,13 +286,22 @@ private:
               }
   }
 
+  std::array<std::size_t, 6> hinge_wedges(const Hinge& hg) const
+  {
+    const auto& a = m_wedges[hg.f1];
+    const auto& b = m_wedges[hg.f2];
+    return {a[0], a[1], a[2], b[0], b[1], b[2]};
+  }
+
   void build_pattern()
   {
     const Eigen::Index n = Eigen::Index(dimension());
     std::vector<Eigen::Triplet<double>> triplets;
-    for(std::size_t i = 0; i < m_triangles.size(); ++i)
-      for_each_entry(i, [&](std::size_t row, std::size_t col, int, int, int, int, std::complex<double>,
-                            std::complex<double>) { triplets.emplace_back(int(row), int(col), 1.); });
+    auto add = [&](std::size_t row, std::size_t col, int, int, int, int, std::complex<double>, std::complex<double>) {
+      triplets.emplace_back(int(row), int(col), 1.);
+    };
+    for(std::size_t i = 0; i < m_triangles.size(); ++i) for_each_entry<3>(m_wedges[i], add);
+    for(const Hinge& hg : m_hinges) for_each_entry<6>(hinge_wedges(hg), add);
     for(Eigen::Index k = 0; k < n; ++k) triplets.emplace_back(int(k), int(k), 1.);
     m_pattern.resize(n, n);
     m_pattern.setFromTriplets(triplets.begin(), triplets.end());
@@ -233,11 +314,19 @@ private:
     };
     m_entry_offset.assign(m_triangles.size() + 1, 0);
     m_entry_position.clear();
+    auto record = [&](std::size_t row, std::size_t col, int, int, int, int, std::complex<double>, std::complex<double>) {
+      m_entry_position.push_back(position(row, col));
+    };
     for(std::size_t i = 0; i < m_triangles.size(); ++i)
     {
-      for_each_entry(i, [&](std::size_t row, std::size_t col, int, int, int, int, std::complex<double>,
-                            std::complex<double>) { m_entry_position.push_back(position(row, col)); });
+      for_each_entry<3>(m_wedges[i], record);
       m_entry_offset[i + 1] = m_entry_position.size();
+    }
+    m_hinge_entry_offset.assign(m_hinges.size(), 0);
+    for(std::size_t k = 0; k < m_hinges.size(); ++k)
+    {
+      m_hinge_entry_offset[k] = m_entry_position.size();
+      for_each_entry<6>(hinge_wedges(m_hinges[k]), record);
     }
     m_diagonal.clear();
     for(Eigen::Index k = 0; k < n; ++k) m_diagonal.push_back(position(std::size_t(k), std::size_t(k)));
@@ -250,26 +339,33 @@ private:
     return (r == 0) ? -c.imag() : c.imag();
   }
 
-  void scatter(std::size_t i, const Eigen::Matrix<double, 6, 1>& gx, const Eigen::Matrix<double, 6, 6>& Hx,
-               Eigen::VectorXd& gradient) const
+  template <std::size_t N>
+  void scatter(const std::array<std::size_t, N>& w, std::size_t offset, const Eigen::Matrix<double, 2 * N, 1>& gx,
+               const Eigen::Matrix<double, 2 * N, 2 * N>& Hx, Eigen::VectorXd& gradient) const
   {
-    const auto& w = m_wedges[i];
     // gradient: g_y(2j + s) += sum_r B(c)(r, s) g_x(corner, r)
-    for(int a = 0; a < 3; ++a)
+    for(int a = 0; a < int(N); ++a)
       for(const auto& t : m_space.terms(w[a]))
         for(int s = 0; s < 2; ++s)
           gradient[Eigen::Index(2 * t.first + std::size_t(s))] +=
               block(t.second, 0, s) * gx[2 * a] + block(t.second, 1, s) * gx[2 * a + 1];
     // Hessian: H_y(2j + r, 2k + s) += sum_{p,q} B(ca)(p, r) Hx(2a + p, 2b + q) B(cb)(q, s)
-    std::size_t k = m_entry_offset[i];
-    for_each_entry(i, [&](std::size_t, std::size_t, int a, int r, int b, int s, std::complex<double> ca,
-                          std::complex<double> cb) {
+    std::size_t k = offset;
+    for_each_entry<N>(w, [&](std::size_t, std::size_t, int a, int r, int b, int s, std::complex<double> ca,
+                             std::complex<double> cb) {
       double v = 0.;
       for(int p = 0; p < 2; ++p)
         for(int q = 0; q < 2; ++q) v += block(ca, p, r) * Hx(2 * a + p, 2 * b + q) * block(cb, q, s);
       m_values[m_entry_position[k++]] += v;
     });
   }
+
+  struct Hinge
+  {
+    std::size_t f1 = 0, f2 = 0;
+    Hinge_data data;
+    double weight = 0.;
+  };
 
   const Seamless_space<TriangleMesh>& m_space;
   std::vector<Triangle_jacobian> m_triangles;
@@ -279,7 +375,8 @@ private:
   double m_total_area = 0.;
   Matrix m_pattern;
   mutable std::vector<double> m_values;
-  std::vector<std::size_t> m_entry_offset, m_entry_position, m_diagonal;
+  std::vector<std::size_t> m_entry_offset, m_entry_position, m_diagonal, m_hinge_entry_offset;
+  std::vector<Hinge> m_hinges;
 };
 
 } // namespace Shear_seamless_parameterization

@@ -200,6 +200,8 @@ public:
     // Seam edges, ordered along the arcs of the cut (walks from the arcs' end points), so that
     // the elimination chains along each arc and expressions stay short.
     m_seams.clear();
+    m_edge_rotation.assign(ne, 0);
+    m_edge_index = idx.eindex;
     std::vector<int> cut_degree(idx.vertex_list.size(), 0);
     for(std::size_t ei = 0; ei < ne; ++ei)
       if(seam[ei])
@@ -219,6 +221,7 @@ public:
       s.q2 = m_corner_wedge[idx.h(prev(o, tm))];
       s.rotation = (((-j) % 4) + 4) % 4;
       m_seams.push_back(s);
+      m_edge_rotation[idx.e(edge(c, tm))] = idx.is_canonical(c) ? s.rotation : (4 - s.rotation) % 4;
       done[idx.e(edge(c, tm))] = 1;
     };
     auto is_node = [&](std::size_t vi) {
@@ -268,6 +271,10 @@ public:
   const std::vector<face_descriptor>& faces_in_order() const { return m_faces; }
   /// returns the seam edges
   const std::vector<Seam_edge>& seam_edges() const { return m_seams; }
+  /// returns the rotation (quarter turns) that takes the UV chart of `face(halfedge(e))` to that
+  /// of the other face of `e`, for `e` as `edges(tm)` yields it: 0 unless `e` is a seam edge
+  template <class EdgeDescriptor>
+  int seam_rotation(EdgeDescriptor e) const { return m_edge_rotation[get(m_edge_index, e)]; }
   /// returns the Euler characteristic of the cut mesh (1 for a disk)
   int euler_characteristic() const { return m_euler; }
   /// returns the number of border loops of the cut mesh (1 for a disk)
@@ -432,6 +439,8 @@ private:
   std::vector<int> m_comb;
   std::vector<Eigen::Matrix2d> m_frames;
   std::vector<Seam_edge> m_seams;
+  std::vector<int> m_edge_rotation;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::size_t>>::const_type m_edge_index;
   std::vector<Terms> m_terms;
   Sparse_matrix m_T;
   double m_seconds = 0.;

@@ -10,6 +10,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Frame_alignment_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
@@ -33,7 +34,8 @@ enum class Regularizer
 {
   Symmetric_Dirichlet,  ///< `E_iso` (eq. 3), the paper's Table 1
   MIPS,                 ///< `E_conf` (eq. 4), the paper's Table 2
-  Frame_alignment       ///< `E_frame` (eq. 6), the paper's Fig. 11
+  Frame_alignment,      ///< `E_frame` (eq. 6), the paper's Fig. 11
+  Smoothness            ///< `E_smooth` (eq. 12), the paper's Table 2 (with `shear`)
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -80,12 +82,13 @@ struct Parameterization_report
 
 namespace internal {
 
-typedef Weighted_sum<Shear_energy, Symmetric_Dirichlet_energy, MIPS_energy, Frame_alignment_energy> Pipeline_energy;
+typedef Weighted_sum<Shear_energy, Symmetric_Dirichlet_energy, MIPS_energy, Frame_alignment_energy> Face_pipeline_energy;
+typedef Weighted_sum<Shear_energy, Smoothness_energy> Smooth_pipeline_energy;
 
-inline Pipeline_energy pipeline_energy(Regularizer r, double shear_weight)
+inline Face_pipeline_energy pipeline_energy(Regularizer r, double shear_weight)
 {
-  return Pipeline_energy({shear_weight, r == Regularizer::Symmetric_Dirichlet ? 1. : 0.,
-                          r == Regularizer::MIPS ? 1. : 0., r == Regularizer::Frame_alignment ? 1. : 0.});
+  return Face_pipeline_energy({shear_weight, r == Regularizer::Symmetric_Dirichlet ? 1. : 0.,
+                               r == Regularizer::MIPS ? 1. : 0., r == Regularizer::Frame_alignment ? 1. : 0.});
 }
 
 } // namespace internal
@@ -153,7 +156,7 @@ Error_code parameterize(SurfaceMesh& tm, CornerUVMap corner_uv,
   code = space.build(tm, seam, angle, matching);
   if(code != OK) return finish(code, space.message());
   r.seam_wedges = space.wedge_count();
-  Seamless_problem<SurfaceMesh> problem(tm, space);
+  Seamless_problem<SurfaceMesh> problem(tm, space, options.regularizer == Regularizer::Smoothness);
   r.space_seconds = seconds(t0);
 
   t0 = Clock::now();
@@ -165,9 +168,20 @@ Error_code parameterize(SurfaceMesh& tm, CornerUVMap corner_uv,
   if(options.optimize)
   {
     t0 = Clock::now();
-    const internal::Pipeline_energy E = internal::pipeline_energy(options.regularizer, options.shear_weight);
-    Newton_optimizer<internal::Pipeline_energy> newton(options.newton);
-    r.newton = newton.minimize(problem, E, y, options.progress);
+    if(options.regularizer == Regularizer::Smoothness)
+    {
+      // the smoothness energy is scale invariant and blind to the global scale; it is a
+      // barrier (det J > 0) like the others
+      const internal::Smooth_pipeline_energy E({options.shear_weight, 1.});
+      Newton_optimizer<internal::Smooth_pipeline_energy> newton(options.newton);
+      r.newton = newton.minimize(problem, E, y, options.progress);
+    }
+    else
+    {
+      const internal::Face_pipeline_energy E = internal::pipeline_energy(options.regularizer, options.shear_weight);
+      Newton_optimizer<internal::Face_pipeline_energy> newton(options.newton);
+      r.newton = newton.minimize(problem, E, y, options.progress);
+    }
     r.optimization_seconds = seconds(t0);
     if(r.newton.code != OK) return finish(r.newton.code, std::string("optimization: ") + r.newton.stop_reason);
   }
