@@ -276,3 +276,23 @@ TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_mat
   EXPECT_EQ(rep.code, SSP::OK);
   EXPECT_LT(rep.final_energy, 1e-12);
 }
+
+TEST(Newton_optimizer, cgal_solver_traits_adapter_gives_the_same_iterates)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 30, 10);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  const Energy E({10., 1.});
+  SSP::Newton_options o;
+  o.max_iterations = 4;
+  o.energy_tolerance = 0.;
+  Eigen::VectorXd y1 = r.y, y2 = r.y;
+  SSP::Newton_optimizer<Energy, SSP::Eigen_LDLT_solver_traits> a(o);
+  SSP::Newton_optimizer<Energy, SSP::Cgal_solver_traits_adapter<>> b(o);
+  const auto ra = a.minimize(*r.problem, E, y1);
+  const auto rb = b.minimize(*r.problem, E, y2);
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_LT((y1 - y2).norm(), 1e-8 * y1.norm());
+}

@@ -5,6 +5,10 @@
 #ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_LINEAR_SOLVER_TRAITS_H
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_LINEAR_SOLVER_TRAITS_H
 
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/Eigen_vector.h>
+
 #include <Eigen/Sparse>
 
 #if defined(CGAL_SSP_USE_CHOLMOD)
@@ -50,6 +54,50 @@ public:
 
 private:
   Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
+};
+
+/// \ingroup PkgShearSeamlessParameterizationSolver
+/// An adapter that makes any `CGAL::Eigen_solver_traits` (a model of CGAL's
+/// `SparseLinearAlgebraWithFactorTraits_d`) a model of `NewtonSolverTraits`, so the solvers a
+/// CGAL user already configured can be plugged in. CGAL's traits redo the symbolic analysis in
+/// every `factor()` and need their own matrix type: the matrix is copied each iteration, so
+/// this is slower than `Eigen_LDLT_solver_traits`; it is there for compatibility.
+/// \tparam CgalSolverTraits a `CGAL::Eigen_solver_traits` whose solver reads the lower
+///         triangle of a symmetric matrix (e.g. over `Eigen::SimplicialLDLT`)
+/// \cgalModels `NewtonSolverTraits`
+template <class CgalSolverTraits =
+              CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>>
+class Cgal_solver_traits_adapter
+{
+public:
+  /// the matrix type
+  typedef Eigen::SparseMatrix<double> Matrix;
+  /// the vector type
+  typedef Eigen::VectorXd Vector;
+
+  /// does nothing: CGAL's traits analyze in `factor()`
+  bool analyze_pattern(const Matrix&) { return true; }
+  /// copies `A` into CGAL's matrix type and factorizes it
+  bool factorize(const Matrix& A)
+  {
+    m_A = typename CgalSolverTraits::Matrix(A);
+    typename CgalSolverTraits::NT D;
+    return m_traits.factor(m_A, D);
+  }
+  /// solves `A x = b` with the last factorization
+  bool solve(const Vector& b, Vector& x)
+  {
+    typename CgalSolverTraits::Vector B(std::size_t(b.size())), X(std::size_t(b.size()));
+    for(Eigen::Index i = 0; i < b.size(); ++i) B[i] = b[i];
+    if(!m_traits.linear_solver(B, X)) return false;
+    x.resize(b.size());
+    for(Eigen::Index i = 0; i < b.size(); ++i) x[i] = X[i];
+    return x.allFinite();
+  }
+
+private:
+  CgalSolverTraits m_traits;
+  typename CgalSolverTraits::Matrix m_A;
 };
 
 #if defined(CGAL_SSP_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
