@@ -15,8 +15,6 @@
 #include <Eigen/Sparse>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <complex>
 #include <limits>

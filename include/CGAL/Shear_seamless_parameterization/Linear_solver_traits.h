@@ -18,6 +18,39 @@
 namespace CGAL {
 namespace Shear_seamless_parameterization {
 
+namespace internal {
+
+// The shared body of the models over an Eigen sparse Cholesky solver: analyze once, factorize
+// each iteration, solve.
+template <class EigenSolver>
+class Eigen_factorization
+{
+public:
+  typedef Eigen::SparseMatrix<double> Matrix;
+  typedef Eigen::VectorXd Vector;
+
+  bool analyze_pattern(const Matrix& A)
+  {
+    m_solver.analyzePattern(A);
+    return m_solver.info() == Eigen::Success;
+  }
+  bool factorize(const Matrix& A)
+  {
+    m_solver.factorize(A);
+    return m_solver.info() == Eigen::Success;
+  }
+  bool solve(const Vector& b, Vector& x)
+  {
+    x = m_solver.solve(b);
+    return m_solver.info() == Eigen::Success && x.allFinite();
+  }
+
+protected:
+  EigenSolver m_solver;
+};
+
+} // namespace internal
+
 /// \ingroup PkgShearSeamlessParameterizationSolver
 /// A model of `NewtonSolverTraits` on Eigen's `SimplicialLDLT` (AMD ordering): the symbolic
 /// analysis is done once for the fixed sparsity pattern, each Newton step is one numeric
@@ -25,35 +58,16 @@ namespace Shear_seamless_parameterization {
 ///
 /// \cgalModels `NewtonSolverTraits`
 class Eigen_LDLT_solver_traits
+  : public internal::Eigen_factorization<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
 {
 public:
-  /// the matrix type
-  typedef Eigen::SparseMatrix<double> Matrix;
-  /// the vector type
-  typedef Eigen::VectorXd Vector;
-
-  /// analyzes the sparsity pattern of `A`
-  bool analyze_pattern(const Matrix& A)
-  {
-    m_solver.analyzePattern(A);
-    return m_solver.info() == Eigen::Success;
-  }
-  /// factorizes `A` (same pattern as the analyzed one); returns false if `A` is not positive definite
+  /// factorizes `A` (same pattern as the analyzed one); returns false if `A` is not positive
+  /// definite (LDLT succeeds on indefinite matrices: the signs of D tell)
   bool factorize(const Matrix& A)
   {
     m_solver.factorize(A);
-    if(m_solver.info() != Eigen::Success) return false;
-    return (m_solver.vectorD().array() > 0.).all();
+    return m_solver.info() == Eigen::Success && (m_solver.vectorD().array() > 0.).all();
   }
-  /// solves `A x = b` with the last factorization
-  bool solve(const Vector& b, Vector& x)
-  {
-    x = m_solver.solve(b);
-    return m_solver.info() == Eigen::Success && x.allFinite();
-  }
-
-private:
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
@@ -107,34 +121,8 @@ private:
 ///
 /// \cgalModels `NewtonSolverTraits`
 class Cholmod_solver_traits
+  : public internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
 {
-public:
-  /// the matrix type
-  typedef Eigen::SparseMatrix<double> Matrix;
-  /// the vector type
-  typedef Eigen::VectorXd Vector;
-
-  /// analyzes the sparsity pattern of `A`
-  bool analyze_pattern(const Matrix& A)
-  {
-    m_solver.analyzePattern(A);
-    return m_solver.info() == Eigen::Success;
-  }
-  /// factorizes `A`; returns false if it is not positive definite
-  bool factorize(const Matrix& A)
-  {
-    m_solver.factorize(A);
-    return m_solver.info() == Eigen::Success;
-  }
-  /// solves `A x = b` with the last factorization
-  bool solve(const Vector& b, Vector& x)
-  {
-    x = m_solver.solve(b);
-    return m_solver.info() == Eigen::Success && x.allFinite();
-  }
-
-private:
-  Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_solver;
 };
 #endif
 

@@ -134,9 +134,6 @@ public:
                                    x[2 * w[2]], x[2 * w[2] + 1]);
   }
 
-  /// returns the per-face change of the Jacobian for a change `dx` of the wedge UVs
-  Eigen::Matrix2d jacobian_change(std::size_t i, const Eigen::VectorXd& dx) const { return jacobian(i, dx); }
-
   /// returns the number of faces with `det J <= 0` for wedge UVs `x`
   std::size_t flipped_faces(const Eigen::VectorXd& x) const
   {
