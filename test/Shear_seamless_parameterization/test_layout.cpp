@@ -296,3 +296,23 @@ TEST(Newton_optimizer, cgal_solver_traits_adapter_gives_the_same_iterates)
   EXPECT_EQ(ra.iterations, rb.iterations);
   EXPECT_LT((y1 - y2).norm(), 1e-8 * y1.norm());
 }
+
+TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 60, 20);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  const Energy E({10., 1.});
+  Eigen::VectorXd g1, g2;
+  SSP::Seamless_problem<Mesh>::Matrix H1, H2;
+  r.problem->set_parallel(true);
+  const double e1 = r.problem->evaluate(E, r.y, g1, H1);
+  r.problem->set_parallel(false);
+  const double e2 = r.problem->evaluate(E, r.y, g2, H2);
+  r.problem->set_parallel(true);
+  EXPECT_EQ(e1, e2);
+  EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
+  EXPECT_EQ(Eigen::MatrixXd(H1 - H2).cwiseAbs().maxCoeff(), 0.);
+}

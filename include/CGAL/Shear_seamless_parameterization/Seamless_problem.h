@@ -14,6 +14,11 @@
 
 #include <Eigen/Sparse>
 
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <complex>
@@ -99,6 +104,10 @@ public:
 
   /// returns the number of faces
   std::size_t face_count() const { return m_triangles.size(); }
+  /// evaluates the faces in parallel (when TBB is linked; the default) or not; both give
+  /// bit-identical results
+  void set_parallel(bool parallel) { m_parallel = parallel; }
+
   /// returns the number of hinges (interior edges; 0 unless built `with_hinges`)
   std::size_t hinge_count() const { return m_hinges.size(); }
   /// returns the number of unknowns (entries of `y`)
@@ -178,17 +187,36 @@ public:
     gradient.setZero(Eigen::Index(dimension()));
     std::fill(m_values.begin(), m_values.end(), 0.);
     double e = 0.;
-    Eigen::Matrix<double, 4, 1> gJ;
-    Eigen::Matrix<double, 4, 4> HJ;
-    for(std::size_t i = 0; i < m_triangles.size(); ++i)
-    {
+    // Element evaluation (the costly part: J-space derivatives, 4x4 eigen-decomposition, chain
+    // rule) is independent per face: with TBB it runs in parallel into per-face buffers; the
+    // scatter and the sums stay sequential in face order, so the result is bit-identical.
+    const std::size_t nf = m_triangles.size();
+    m_face_value.resize(nf);
+    m_face_gradient.resize(nf);
+    m_face_hessian.resize(nf);
+    auto element = [&](std::size_t i) {
+      Eigen::Matrix<double, 4, 1> gJ;
+      Eigen::Matrix<double, 4, 4> HJ;
       const double fe = E.evaluate_face(jacobian(i, xx), m_data[i], &gJ, &HJ);
-      if(!(fe < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+      m_face_value[i] = fe;
+      if(!(fe < std::numeric_limits<double>::infinity())) return;
       const double w = weight(i);
-      e += w * fe;
-      const Eigen::Matrix<double, 6, 1> gx = w * m_triangles[i].pull_back_gradient(gJ);
-      const Eigen::Matrix<double, 6, 6> Hx = w * m_triangles[i].pull_back_hessian(internal::project_to_psd<4>(HJ));
-      scatter<3>(m_wedges[i], m_entry_offset[i], gx, Hx, gradient);
+      m_face_gradient[i] = w * m_triangles[i].pull_back_gradient(gJ);
+      m_face_hessian[i] = w * m_triangles[i].pull_back_hessian(internal::project_to_psd<4>(HJ));
+    };
+#if defined(CGAL_LINKED_WITH_TBB)
+    if(m_parallel)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) element(i);
+      });
+    else
+#endif
+      for(std::size_t i = 0; i < nf; ++i) element(i);
+    for(std::size_t i = 0; i < nf; ++i)
+    {
+      if(!(m_face_value[i] < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+      e += weight(i) * m_face_value[i];
+      scatter<3>(m_wedges[i], m_entry_offset[i], m_face_gradient[i], m_face_hessian[i], gradient);
     }
     if constexpr(internal::has_hinge_terms<Energy>::value)
     {
@@ -374,6 +402,10 @@ private:
   mutable std::vector<double> m_values;
   std::vector<std::size_t> m_entry_offset, m_entry_position, m_diagonal, m_hinge_entry_offset;
   std::vector<Hinge> m_hinges;
+  bool m_parallel = true;
+  mutable std::vector<double> m_face_value;
+  mutable std::vector<Eigen::Matrix<double, 6, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 1>>> m_face_gradient;
+  mutable std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>> m_face_hessian;
 };
 
 } // namespace Shear_seamless_parameterization
