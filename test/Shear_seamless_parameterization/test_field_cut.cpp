@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
 #include "generated_meshes.h"
+#include "pipeline_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -27,50 +28,9 @@ typedef Mesh::Face_index Face;
 
 namespace {
 
-const std::string shared_dir = SSP_SHARED_MESH_DIR;
-bool have_shared() { return std::ifstream(shared_dir + "/README.md").good(); }
-
-// The pipeline up to the seamless space, with its property maps.
-struct Pipeline
-{
-  Mesh& m;
-  Mesh::Property_map<Edge, bool> sharp, seam;
-  Mesh::Property_map<Face, double> angle;
-  Mesh::Property_map<Edge, int> matching;
-  Mesh::Property_map<Vertex, int> cone;
-  SSP::Cross_field_statistics field_stats;
-  SSP::Cut_graph_statistics cut_stats;
-  SSP::Seamless_space<Mesh> space;
-  SSP::Error_code space_code = SSP::OK;
-
-  explicit Pipeline(Mesh& mesh, bool features = true, bool cut = true) : m(mesh)
-  {
-    sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
-    seam = m.add_property_map<Edge, bool>("e:seam", false).first;
-    angle = m.add_property_map<Face, double>("f:angle", 0.).first;
-    matching = m.add_property_map<Edge, int>("e:matching", 0).first;
-    cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
-    if(features) SSP::detect_sharp_edges(m, 60., sharp);
-    EXPECT_EQ(SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field_stats), SSP::OK);
-    EXPECT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &field_stats), SSP::OK);
-    if(cut)
-    {
-      EXPECT_EQ(SSP::compute_cut_graph(m, cone, sharp, seam, &cut_stats), SSP::OK);
-      space_code = space.build(m, seam, angle, matching);
-    }
-  }
-
-  int euler() const { return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m)); }
-
-  double random_residual() const
-  {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> u(-1., 1.);
-    Eigen::VectorXd y(Eigen::Index(2 * space.free_count()));
-    for(Eigen::Index i = 0; i < y.size(); ++i) y[i] = u(rng);
-    return space.seam_residual(space.T() * y);
-  }
-};
+using ssp_test::have_shared;
+using ssp_test::Pipeline;
+const std::string shared_dir = ssp_test::shared_dir();
 
 void expect_valid_cut(Pipeline& p, const std::string& name)
 {
@@ -96,7 +56,7 @@ TEST(Cross_field, cube_has_eight_corner_cones_of_one_quarter_turn)
   {
     Mesh m;
     ssp_test::make_cube(m, 4);
-    Pipeline p(m, features, false);
+    Pipeline p(m, Pipeline::Field, features);
     EXPECT_EQ(p.field_stats.cones, 8u);
     for(Vertex v : vertices(m))
     {
@@ -113,13 +73,13 @@ TEST(Cross_field, thin_torus_is_cone_free_and_fat_torus_pairs_its_cones)
 {
   Mesh thin;
   ssp_test::make_torus(thin, 6., 1., 120, 20);
-  Pipeline p(thin, false, false);
+  Pipeline p(thin, Pipeline::Field, false);
   EXPECT_EQ(p.field_stats.cones, 0u);
   // a fat torus has cones (the smoothest 4-field pays less for them than for the turning of
   // the field along the parallels), but they still sum to zero
   Mesh fat;
   ssp_test::make_torus(fat, 3., 1., 60, 20);
-  Pipeline q(fat, false, false);
+  Pipeline q(fat, Pipeline::Field, false);
   EXPECT_EQ(q.field_stats.index_sum, 0);
 }
 
@@ -127,7 +87,7 @@ TEST(Cross_field, flat_square_with_boundary_alignment_has_its_corners_as_cones)
 {
   Mesh m;
   ssp_test::make_square(m, 10);
-  Pipeline p(m, false, false);
+  Pipeline p(m, Pipeline::Field, false);
   EXPECT_EQ(p.field_stats.index_sum, 4);  // 4 chi, boundary vertices with their boundary index
   EXPECT_EQ(p.field_stats.cones, 4u);
   for(Vertex v : vertices(m))
@@ -154,7 +114,7 @@ TEST(Cross_field, poincare_hopf_on_every_shared_mesh)
     Mesh m;
     std::string msg;
     ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/" + f, m, &msg), SSP::OK) << f << ": " << msg;
-    Pipeline p(m, true, false);
+    Pipeline p(m, Pipeline::Field, true);
     EXPECT_EQ(p.field_stats.index_sum, 4 * p.euler()) << f;
     EXPECT_LT(p.field_stats.max_index_residual, 1e-6) << f;
   }
@@ -165,7 +125,7 @@ TEST(Cross_field, fandisk_field_is_aligned_with_its_sharp_edges)
   if(!have_shared()) GTEST_SKIP();
   Mesh m;
   ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/fandisk.off", m), SSP::OK);
-  Pipeline p(m, true, false);
+  Pipeline p(m, Pipeline::Field, true);
   const std::size_t n_sharp = SSP::detect_sharp_edges(m, 60., p.sharp);
   EXPECT_GT(n_sharp, 600u);
   EXPECT_GT(p.field_stats.constrained_faces, 1000u);
@@ -198,33 +158,33 @@ TEST(Cut_graph, generated_meshes_are_cut_into_one_disk)
   {
     Mesh m;
     ssp_test::make_cube(m, 4);
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, "cube");
   }
   {
     Mesh m;
     ssp_test::make_torus(m, 6., 1., 120, 20);
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, "torus");
     EXPECT_GT(p.cut_stats.loop_edges, 0u);
   }
   {
     Mesh m;
     ssp_test::make_torus(m, 3., 1., 60, 20);
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, "fat torus");
   }
   {
     Mesh m;
     ssp_test::make_square(m, 10);
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, "square");
     EXPECT_EQ(p.cut_stats.seam_edges, 0u);  // a disk whose cones are on the boundary needs no cut
   }
   {
     Mesh m;
     ssp_test::make_cylinder(m, 30, 10);
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, "cylinder");
     EXPECT_GT(p.cut_stats.seam_edges, 0u);  // the two boundary loops must be joined
   }
@@ -241,7 +201,7 @@ TEST(Cut_graph, shared_meshes_are_cut_into_one_disk_with_exact_seamless_space)
   {
     Mesh m;
     ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/" + f, m), SSP::OK) << f;
-    Pipeline p(m);
+    Pipeline p(m, Pipeline::Space);
     expect_valid_cut(p, f);
   }
 }
@@ -250,7 +210,7 @@ TEST(Seamless_space, matches_cgal_seam_mesh)
 {
   Mesh m;
   ssp_test::make_torus(m, 3., 1., 30, 12);
-  Pipeline p(m);
+  Pipeline p(m, Pipeline::Space);
   ASSERT_EQ(p.space_code, SSP::OK);
   typedef CGAL::Seam_mesh<Mesh, Mesh::Property_map<Edge, bool>, Mesh::Property_map<Vertex, bool>> Seam_mesh;
   auto sem = m.add_property_map<Edge, bool>("e:sm_seam", false).first;
@@ -276,7 +236,7 @@ TEST(Seamless_space, rejects_cuts_that_are_not_a_disk_or_miss_a_cone)
   {
     Mesh m;
     ssp_test::make_torus(m, 6., 1., 60, 12);
-    Pipeline p(m, false, false);
+    Pipeline p(m, Pipeline::Field, false);
     SSP::Seamless_space<Mesh> space;
     EXPECT_EQ(space.build(m, p.seam, p.angle, p.matching), SSP::ERROR_NOT_A_TOPOLOGICAL_DISK);  // no cut
     EXPECT_NE(space.message().find("Euler"), std::string::npos);
@@ -284,7 +244,7 @@ TEST(Seamless_space, rejects_cuts_that_are_not_a_disk_or_miss_a_cone)
   {
     Mesh m;
     ssp_test::make_cube(m, 3);
-    Pipeline p(m, true, false);
+    Pipeline p(m, Pipeline::Field, true);
     // one cut edge makes the cube a disk, but seven cones are off the cut
     put(p.seam, *edges(m).begin(), true);
     SSP::Seamless_space<Mesh> space;
@@ -300,7 +260,7 @@ TEST(Seamless_space, frames_glue_exactly_on_the_cube)
   // the one on the other side.
   Mesh m;
   ssp_test::make_cube(m, 3);
-  Pipeline p(m);
+  Pipeline p(m, Pipeline::Space);
   ASSERT_EQ(p.space_code, SSP::OK);
   SSP::internal::Mesh_indexing<Mesh> idx(m);
   SSP::internal::Face_geometry<Mesh, decltype(m.points())> geo(idx, m.points());

@@ -18,6 +18,7 @@
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #include "generated_meshes.h"
+#include "pipeline_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -33,37 +34,19 @@ typedef Mesh::Face_index Face;
 
 namespace {
 
-const std::string shared_dir = SSP_SHARED_MESH_DIR;
-bool have_shared() { return std::ifstream(shared_dir + "/README.md").good(); }
+using ssp_test::have_shared;
+const std::string shared_dir = ssp_test::shared_dir();
 
-struct Layout_run
+// the pipeline up to the initial layout, with the names the tests below use
+struct Layout_run : ssp_test::Pipeline
 {
-  Mesh& m;
-  Mesh::Property_map<Edge, bool> sharp, seam;
-  Mesh::Property_map<Face, double> angle;
-  Mesh::Property_map<Edge, int> matching;
-  Mesh::Property_map<Vertex, int> cone;
-  SSP::Cross_field_statistics field;
-  SSP::Seamless_space<Mesh> space;
-  std::unique_ptr<SSP::Seamless_problem<Mesh>> problem;
-  SSP::Initial_layout_statistics stats;
-  SSP::Error_code code = SSP::OK;
-  Eigen::VectorXd y;
-
-  explicit Layout_run(Mesh& mesh) : m(mesh)
+  SSP::Cross_field_statistics& field;
+  SSP::Initial_layout_statistics& stats;
+  SSP::Error_code& code;
+  explicit Layout_run(Mesh& mesh)
+    : ssp_test::Pipeline(mesh, ssp_test::Pipeline::Layout), field(field_stats), stats(layout_stats), code(layout_code)
   {
-    sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
-    seam = m.add_property_map<Edge, bool>("e:seam", false).first;
-    angle = m.add_property_map<Face, double>("f:angle", 0.).first;
-    matching = m.add_property_map<Edge, int>("e:matching", 0).first;
-    cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
-    SSP::detect_sharp_edges(m, 60., sharp);
-    SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field);
-    SSP::compute_matchings_and_cones(m, angle, matching, cone, &field);
-    SSP::compute_cut_graph(m, cone, sharp, seam);
-    EXPECT_EQ(space.build(m, seam, angle, matching), SSP::OK) << space.message();
-    problem.reset(new SSP::Seamless_problem<Mesh>(m, space));
-    code = SSP::compute_initial_layout(*problem, y, SSP::Initial_layout_options(), &stats);
+    EXPECT_EQ(space_code, SSP::OK) << space.message();
   }
 };
 

@@ -1,0 +1,87 @@
+// The first half of the pipeline with its property maps, shared by the test suites:
+// sharp edges, cross field, matchings and cones, cut graph, seamless space, and optionally
+// the seamless problem with its initial layout.
+#ifndef SSP_TEST_PIPELINE_FIXTURE_H
+#define SSP_TEST_PIPELINE_FIXTURE_H
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
+#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
+#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace ssp_test {
+
+namespace SSP = CGAL::Shear_seamless_parameterization;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+
+inline const std::string& shared_dir()
+{
+  static const std::string dir = SSP_SHARED_MESH_DIR;
+  return dir;
+}
+inline bool have_shared() { return std::ifstream(shared_dir() + "/README.md").good(); }
+
+struct Pipeline
+{
+  enum Stage { Field, Space, Layout };
+
+  Mesh& m;
+  Mesh::Property_map<Mesh::Edge_index, bool> sharp, seam;
+  Mesh::Property_map<Mesh::Face_index, double> angle;
+  Mesh::Property_map<Mesh::Edge_index, int> matching;
+  Mesh::Property_map<Mesh::Vertex_index, int> cone;
+  SSP::Cross_field_statistics field_stats;
+  SSP::Cut_graph_statistics cut_stats;
+  SSP::Seamless_space<Mesh> space;
+  SSP::Error_code space_code = SSP::OK;
+  std::unique_ptr<SSP::Seamless_problem<Mesh>> problem;
+  SSP::Initial_layout_statistics layout_stats;
+  SSP::Error_code layout_code = SSP::OK;
+  Eigen::VectorXd y;
+
+  Pipeline(Mesh& mesh, Stage stage, bool features = true) : m(mesh)
+  {
+    sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    seam = m.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+    angle = m.add_property_map<Mesh::Face_index, double>("f:angle", 0.).first;
+    matching = m.add_property_map<Mesh::Edge_index, int>("e:matching", 0).first;
+    cone = m.add_property_map<Mesh::Vertex_index, int>("v:cone", 0).first;
+    if(features) SSP::detect_sharp_edges(m, 60., sharp);
+    EXPECT_EQ(SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field_stats), SSP::OK);
+    EXPECT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &field_stats), SSP::OK);
+    if(stage == Field) return;
+    EXPECT_EQ(SSP::compute_cut_graph(m, cone, sharp, seam, &cut_stats), SSP::OK);
+    space_code = space.build(m, seam, angle, matching);
+    if(stage == Space || space_code != SSP::OK) return;
+    problem.reset(new SSP::Seamless_problem<Mesh>(m, space));
+    layout_code = SSP::compute_initial_layout(*problem, y, SSP::Initial_layout_options(), &layout_stats);
+  }
+
+  int euler() const { return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m)); }
+
+  // seam residual of T y for a random y
+  double random_residual() const
+  {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1., 1.);
+    Eigen::VectorXd r(Eigen::Index(2 * space.free_count()));
+    for(Eigen::Index i = 0; i < r.size(); ++i) r[i] = u(rng);
+    return space.seam_residual(space.T() * r);
+  }
+};
+
+} // namespace ssp_test
+
+#endif
