@@ -118,7 +118,6 @@ TYPED_TEST(Face_energy_test, projected_hessian_is_psd_and_exact_where_psd)
 {
   std::mt19937 rng(11);
   const TypeParam energy;
-  int psd_cases = 0, indefinite_cases = 0;
   for(int trial = 0; trial < 200; ++trial)
   {
     const Matrix2d J = random_jacobian(rng);
@@ -130,18 +129,15 @@ TYPED_TEST(Face_energy_test, projected_hessian_is_psd_and_exact_where_psd)
     EXPECT_GE(min_projected, -1e-10 * (1 + H.norm()));
     if(min_exact >= 0.)
     {
-      ++psd_cases;
       EXPECT_EQ((P - H).norm(), 0.);
     }
     else
     {
-      ++indefinite_cases;
       // the projection changes only the negative part: P - H is PSD
       EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix4d>(P - H).eigenvalues().minCoeff(),
                 -1e-10 * (1 + H.norm()));
     }
   }
-  EXPECT_EQ(psd_cases + indefinite_cases, 200);
 }
 
 TYPED_TEST(Face_energy_test, never_nan_on_degenerate_or_inverted_jacobians)

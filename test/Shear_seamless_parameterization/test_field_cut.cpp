@@ -96,8 +96,16 @@ TEST(Cross_field, flat_square_with_boundary_alignment_has_its_corners_as_cones)
     const bool corner = (q.x() == 0 || q.x() == 1) && (q.y() == 0 || q.y() == 1);
     EXPECT_EQ(get(p.cone, v), corner ? 1 : 0);
   }
-  // the field is the constant, axis-aligned one: every matching of a flat axis-aligned field
-  // is 0 after transport, and the angle error to the x axis is 0 on every face
+  // the field is the constant, axis-aligned one: on every face the cross's direction (angle
+  // in the face basis, first axis along halfedge(f)) is along x or y
+  for(Face f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const auto a = m.point(source(h, m)), b = m.point(target(h, m));
+    const double base = std::atan2(b.y() - a.y(), b.x() - a.x());  // the plane is z = 0, ccw
+    const double dir = base + get(p.angle, f);
+    EXPECT_LT(std::abs(std::remainder(dir, M_PI / 2)), 1e-9);
+  }
 }
 
 TEST(Cross_field, poincare_hopf_on_every_shared_mesh)

@@ -201,28 +201,6 @@ TEST(Parameterize, bad_input_gives_a_clear_error)
   EXPECT_NE(r.message.find("2 components"), std::string::npos) << r.message;
 }
 
-#if defined(CGAL_SSP_USE_CHOLMOD)
-TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
-{
-  Mesh m;
-  ssp_test::make_torus(m, 3., 1., 40, 14);
-  Layout_run r(m);
-  ASSERT_EQ(r.code, SSP::OK);
-  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
-  const Energy E({10., 1.});
-  SSP::Newton_options o;
-  o.max_iterations = 5;
-  o.energy_tolerance = 0.;
-  Eigen::VectorXd y1 = r.y, y2 = r.y;
-  SSP::Newton_optimizer<Energy, SSP::Eigen_LDLT_solver_traits> a(o);
-  SSP::Newton_optimizer<Energy, SSP::Cholmod_solver_traits> b(o);
-  const auto ra = a.minimize(*r.problem, E, y1);
-  const auto rb = b.minimize(*r.problem, E, y2);
-  EXPECT_EQ(ra.iterations, rb.iterations);
-  EXPECT_LT((y1 - y2).norm(), 1e-8 * y1.norm());
-  EXPECT_NEAR(ra.final_energy, rb.final_energy, 1e-10 * std::abs(ra.final_energy));
-}
-#endif
 
 TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_match_finite_differences)
 {
@@ -260,24 +238,44 @@ TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_mat
   EXPECT_LT(rep.final_energy, 1e-12);
 }
 
-TEST(Newton_optimizer, cgal_solver_traits_adapter_gives_the_same_iterates)
+namespace {
+
+// a few Newton iterations of 10 shear + iso with the default LDLT traits and with `Other`:
+// the iterates must agree
+template <class Other>
+void expect_same_iterates_as_ldlt()
 {
   Mesh m;
-  ssp_test::make_torus(m, 3., 1., 30, 10);
+  ssp_test::make_torus(m, 3., 1., 40, 14);
   Layout_run r(m);
   ASSERT_EQ(r.code, SSP::OK);
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
   const Energy E({10., 1.});
   SSP::Newton_options o;
-  o.max_iterations = 4;
+  o.max_iterations = 5;
   o.energy_tolerance = 0.;
   Eigen::VectorXd y1 = r.y, y2 = r.y;
   SSP::Newton_optimizer<Energy, SSP::Eigen_LDLT_solver_traits> a(o);
-  SSP::Newton_optimizer<Energy, SSP::Cgal_solver_traits_adapter<>> b(o);
+  SSP::Newton_optimizer<Energy, Other> b(o);
   const auto ra = a.minimize(*r.problem, E, y1);
   const auto rb = b.minimize(*r.problem, E, y2);
   EXPECT_EQ(ra.iterations, rb.iterations);
   EXPECT_LT((y1 - y2).norm(), 1e-8 * y1.norm());
+  EXPECT_NEAR(ra.final_energy, rb.final_energy, 1e-10 * std::abs(ra.final_energy));
+}
+
+} // namespace
+
+#if defined(CGAL_SSP_USE_CHOLMOD)
+TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
+{
+  expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits>();
+}
+#endif
+
+TEST(Newton_optimizer, cgal_solver_traits_adapter_gives_the_same_iterates)
+{
+  expect_same_iterates_as_ldlt<SSP::Cgal_solver_traits_adapter<>>();
 }
 
 TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)

@@ -7,6 +7,7 @@
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+#include <CGAL/Shear_seamless_parameterization/internal/union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -83,23 +84,21 @@ std::size_t detect_sharp_edges(const TriangleMesh& tm, double angle_degrees, Edg
       is_sharp[ei] = geo.face_normal[idx.f(face(h, tm))].dot(geo.face_normal[idx.f(face(o, tm))]) < c;
   }
   // connected components of the sharp edges, through their vertices
-  std::vector<std::size_t> parent(idx.vertex_list.size());
-  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-  auto find = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  internal::Union_find chains(idx.vertex_list.size());
   for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
     if(is_sharp[ei])
     {
       const auto h = halfedge(idx.edge_list[ei], tm);
-      parent[find(idx.v(source(h, tm)))] = find(idx.v(target(h, tm)));
+      chains.unite(idx.v(source(h, tm)), idx.v(target(h, tm)));
     }
   std::vector<std::size_t> chain_size(idx.vertex_list.size(), 0);
   for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
-    if(is_sharp[ei]) ++chain_size[find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))];
+    if(is_sharp[ei]) ++chain_size[chains.find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))];
   std::size_t n = 0;
   for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
   {
     const bool s = is_sharp[ei] &&
-                   chain_size[find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))] >= min_chain_edges;
+                   chain_size[chains.find(idx.v(source(halfedge(idx.edge_list[ei], tm), tm)))] >= min_chain_edges;
     put(sharp, idx.edge_list[ei], s);
     if(s) ++n;
   }

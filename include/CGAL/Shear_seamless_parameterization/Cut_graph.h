@@ -7,13 +7,13 @@
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+#include <CGAL/Shear_seamless_parameterization/internal/union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -75,19 +75,12 @@ Error_code compute_cut_graph(const TriangleMesh& tm, VertexIndexMap cone_index, 
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return weight[a] > weight[b] || (weight[a] == weight[b] && a < b);
   });
-  std::vector<std::size_t> parent(nf);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  internal::Union_find tree(nf);
   std::vector<char> in_cut(ne, 0);  // candidate cut: interior edges not crossed by the tree
   for(std::size_t ei : order)
   {
     const auto h = halfedge(idx.edge_list[ei], tm);
-    const std::size_t a = find(idx.f(face(h, tm))), b = find(idx.f(face(opposite(h, tm), tm)));
-    if(a != b) parent[a] = b;
-    else in_cut[ei] = 1;
+    if(!tree.unite(idx.f(face(h, tm)), idx.f(face(opposite(h, tm), tm)))) in_cut[ei] = 1;
   }
   std::vector<int> degree(nv, 0);
   for(std::size_t ei = 0; ei < ne; ++ei)
@@ -175,9 +168,7 @@ Error_code compute_cut_graph(const TriangleMesh& tm, VertexIndexMap cone_index, 
     std::vector<std::pair<double, std::size_t>> links;
     for(const auto& b : best) links.push_back(b.second);
     std::sort(links.begin(), links.end());
-    std::vector<std::size_t> tparent(static_cast<std::size_t>(terminals));
-    std::iota(tparent.begin(), tparent.end(), std::size_t(0));
-    auto tfind = [&](std::size_t x) { while(tparent[x] != x) x = tparent[x] = tparent[tparent[x]]; return x; };
+    internal::Union_find joined(static_cast<std::size_t>(terminals));
     auto add_path = [&](std::size_t vi) {
       while(pred_edge[vi] != std::size_t(-1) && dist[vi] > 0.)
       {
@@ -192,9 +183,7 @@ Error_code compute_cut_graph(const TriangleMesh& tm, VertexIndexMap cone_index, 
     {
       const auto h = halfedge(idx.edge_list[l.second], tm);
       const std::size_t a = idx.v(source(h, tm)), b = idx.v(target(h, tm));
-      const std::size_t ra = tfind(std::size_t(label[a])), rb = tfind(std::size_t(label[b]));
-      if(ra == rb) continue;
-      tparent[ra] = rb;
+      if(!joined.unite(std::size_t(label[a]), std::size_t(label[b]))) continue;
       if(!in_cut[l.second]) { in_cut[l.second] = 1; ++cone_path_edges; }
       add_path(a);
       add_path(b);

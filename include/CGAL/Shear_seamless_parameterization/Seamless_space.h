@@ -7,6 +7,7 @@
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+#include <CGAL/Shear_seamless_parameterization/internal/union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -84,17 +85,14 @@ public:
                    EdgeMatchingMap matching)
   {
     const auto t0 = std::chrono::steady_clock::now();
-    m_tm = &tm;
     internal::Mesh_indexing<TriangleMesh> idx(tm);
     const std::size_t nh = idx.halfedge_list.size(), nf = idx.face_list.size(), ne = idx.edge_list.size();
     m_faces = idx.face_list;
 
     // Wedges: corners (non-border halfedges, corner at the target) joined across non-seam
     // interior edges.
-    std::vector<std::size_t> parent(nh);
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
-    auto unite = [&](halfedge_descriptor a, halfedge_descriptor b) { parent[find(idx.h(a))] = find(idx.h(b)); };
+    internal::Union_find corners(nh);
+    auto unite = [&](halfedge_descriptor a, halfedge_descriptor b) { corners.unite(idx.h(a), idx.h(b)); };
     std::vector<char> seam(ne, 0);
     std::size_t n_seam = 0;
     for(std::size_t ei = 0; ei < ne; ++ei)
@@ -113,7 +111,7 @@ public:
     {
       const auto h = idx.halfedge_list[hi];
       if(is_border(h, tm)) continue;
-      const std::size_t r = find(hi);
+      const std::size_t r = corners.find(hi);
       if(root_wedge[r] == std::size_t(-1)) root_wedge[r] = n++;
       m_corner_wedge[hi] = root_wedge[r];
     }
@@ -430,7 +428,6 @@ private:
     m_T.setFromTriplets(triplets.begin(), triplets.end());
   }
 
-  const TriangleMesh* m_tm = nullptr;
   std::vector<face_descriptor> m_faces;
   std::vector<std::size_t> m_corner_wedge;
   typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<std::size_t>>::const_type m_corner_index;
