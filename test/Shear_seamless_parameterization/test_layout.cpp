@@ -269,9 +269,38 @@ void expect_same_iterates_as_ldlt()
 #if defined(CGAL_SSP_USE_CHOLMOD)
 TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
 {
-  expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits>();
+  expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<>>();
+  expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>>();
+  expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>>();
 }
 #endif
+
+TEST(Newton_optimizer, llt_and_default_traits_give_the_same_iterates)
+{
+  expect_same_iterates_as_ldlt<SSP::Eigen_LLT_solver_traits>();
+  expect_same_iterates_as_ldlt<SSP::Default_solver_traits>();
+}
+
+TEST(Default_solver_traits, chooses_the_supernodal_factorization_for_large_systems_only)
+{
+  Eigen::SparseMatrix<double> small(10, 10), large(SSP::Default_solver_traits::threshold(), SSP::Default_solver_traits::threshold());
+  small.setIdentity();
+  large.setIdentity();
+  SSP::Default_solver_traits a, b;
+  ASSERT_TRUE(a.analyze_pattern(small));
+  ASSERT_TRUE(b.analyze_pattern(large));
+  EXPECT_FALSE(a.uses_cholmod());
+#if defined(CGAL_SSP_USE_CHOLMOD)
+  EXPECT_TRUE(b.uses_cholmod());
+#else
+  EXPECT_FALSE(b.uses_cholmod());
+#endif
+  // and it solves: the identity returns its right-hand side
+  ASSERT_TRUE(b.factorize(large));
+  Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(large.rows(), 1., 2.), x;
+  ASSERT_TRUE(b.solve(rhs, x));
+  EXPECT_LT((x - rhs).norm(), 1e-12 * rhs.norm());
+}
 
 TEST(Newton_optimizer, cgal_solver_traits_adapter_gives_the_same_iterates)
 {

@@ -7,7 +7,8 @@ Hessian never changes, so the symbolic analysis is done once and every iteration
 numeric factorization and one solve. Only the lower triangle of the matrix is passed.
 
 \cgalHasModel `CGAL::Shear_seamless_parameterization::Eigen_LDLT_solver_traits`
-\cgalHasModel `CGAL::Shear_seamless_parameterization::Cholmod_solver_traits`
+\cgalHasModel `CGAL::Shear_seamless_parameterization::Eigen_LLT_solver_traits`
+\cgalHasModel `CGAL::Shear_seamless_parameterization::Cholmod_solver_traits<Ordering>`
 */
 class NewtonSolverTraits
 {

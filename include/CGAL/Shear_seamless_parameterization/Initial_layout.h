@@ -74,7 +74,7 @@ struct Frame_least_squares_energy
 ///    the map improves, until every face is positive.
 /// The result satisfies the seam constraints exactly (it is `T y`).
 /// \return `OK`, `ERROR_SOLVER_FAILED`, or `ERROR_FLIPPED_FACES` if untangling did not finish
-template <class TriangleMesh, class SolverTraits = Eigen_LDLT_solver_traits>
+template <class TriangleMesh, class SolverTraits = Default_solver_traits>
 Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y,
                                   const Initial_layout_options& options = Initial_layout_options(),
                                   Initial_layout_statistics* statistics = nullptr)
@@ -146,9 +146,12 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
     for(int round = 1; round <= options.max_untangling_rounds && flipped > 0; ++round)
     {
       const Weighted_sum<Untangling_energy> E({1.}, Untangling_energy(eps, options.lambda));
-      const Newton_report r = newton.minimize(problem, E, y);
+      // stop as soon as no face is flipped: the barrier optimization takes over from there
+      const Newton_report r = newton.minimize(problem, E, y, [&](const Newton_iteration&) {
+        ++st.untangling_newton_iterations;
+        return problem.flipped_faces(problem.x(y)) > 0;
+      });
       if(r.code != OK) return r.code;
-      st.untangling_newton_iterations += r.iterations;
       st.untangling_rounds = round;
       x = problem.x(y);
       flipped = problem.flipped_faces(x);

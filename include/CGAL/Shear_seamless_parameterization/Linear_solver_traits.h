@@ -71,6 +71,16 @@ public:
 };
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
+/// A model of `NewtonSolverTraits` on Eigen's `SimplicialLLT` (AMD ordering), the solver other
+/// projected-Newton codes commonly use; `Eigen_LDLT_solver_traits` avoids its square roots.
+///
+/// \cgalModels `NewtonSolverTraits`
+class Eigen_LLT_solver_traits
+  : public internal::Eigen_factorization<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
+{
+};
+
+/// \ingroup PkgShearSeamlessParameterizationSolver
 /// An adapter that makes any `CGAL::Eigen_solver_traits` (a model of CGAL's
 /// `SparseLinearAlgebraWithFactorTraits_d`) a model of `NewtonSolverTraits`, so the solvers a
 /// CGAL user already configured can be plugged in. CGAL's traits redo the symbolic analysis in
@@ -116,15 +126,92 @@ private:
 
 #if defined(CGAL_SSP_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
 /// \ingroup PkgShearSeamlessParameterizationSolver
+/// The fill-reducing ordering of `Cholmod_solver_traits`.
+enum class Cholmod_ordering
+{
+  Default,  ///< CHOLMOD's own choice: AMD, and METIS/NESDIS when AMD's fill is poor
+  AMD,      ///< approximate minimum degree only
+  METIS     ///< METIS nested dissection only (CHOLMOD built with METIS, as Debian's is)
+};
+
+/// \ingroup PkgShearSeamlessParameterizationSolver
 /// A model of `NewtonSolverTraits` on CHOLMOD's supernodal Cholesky factorization (package
 /// libsuitesparse-dev; defined when `CGAL_SSP_USE_CHOLMOD` is). Only the lower triangle is read.
+/// The supernodal factorization runs in dense BLAS kernels: it pays with an optimized BLAS
+/// (OpenBLAS, package libopenblas0-pthread); with the reference BLAS it is slower than
+/// `Eigen_LDLT_solver_traits`.
+/// \tparam Ordering the fill-reducing ordering, chosen once in the symbolic analysis
 ///
 /// \cgalModels `NewtonSolverTraits`
+template <Cholmod_ordering Ordering = Cholmod_ordering::Default>
 class Cholmod_solver_traits
   : public internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
 {
+public:
+  /// creates it and sets the ordering
+  Cholmod_solver_traits()
+  {
+    cholmod_common& c = this->m_solver.cholmod();
+    if(Ordering == Cholmod_ordering::AMD) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; c.postorder = 1; }
+    if(Ordering == Cholmod_ordering::METIS) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; c.postorder = 1; }
+  }
 };
 #endif
+
+/// \ingroup PkgShearSeamlessParameterizationSolver
+/// The default model of `NewtonSolverTraits`: the faster of the above for the size at hand,
+/// chosen in `analyze_pattern()`. Measured on this package's benchmark (2 cores, OpenBLAS):
+/// on 22.7k triangles `Eigen_LDLT_solver_traits` factorizes in 0.082 s against CHOLMOD's
+/// 0.096 s; on 90.8k triangles CHOLMOD supernodal with METIS takes 0.38 s against LDLT's
+/// 0.76 s. So CHOLMOD with METIS (when available) above `threshold()` unknowns, LDLT below.
+///
+/// \cgalModels `NewtonSolverTraits`
+class Default_solver_traits
+{
+public:
+  /// the matrix type
+  typedef Eigen::SparseMatrix<double> Matrix;
+  /// the vector type
+  typedef Eigen::VectorXd Vector;
+
+  /// the number of unknowns from which the supernodal factorization is used
+  static Eigen::Index threshold() { return 60000; }
+  /// whether the supernodal (CHOLMOD) factorization was chosen
+  bool uses_cholmod() const { return m_cholmod; }
+
+  /// chooses the solver by the size of `A` and analyzes the pattern
+  bool analyze_pattern(const Matrix& A)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    m_cholmod = A.rows() >= threshold();
+    if(m_cholmod) return m_supernodal.analyze_pattern(A);
+#endif
+    return m_simplicial.analyze_pattern(A);
+  }
+  /// factorizes `A` (same pattern as the analyzed one)
+  bool factorize(const Matrix& A)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    if(m_cholmod) return m_supernodal.factorize(A);
+#endif
+    return m_simplicial.factorize(A);
+  }
+  /// solves `A x = b` with the last factorization
+  bool solve(const Vector& b, Vector& x)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    if(m_cholmod) return m_supernodal.solve(b, x);
+#endif
+    return m_simplicial.solve(b, x);
+  }
+
+private:
+  bool m_cholmod = false;
+  Eigen_LDLT_solver_traits m_simplicial;
+#if defined(CGAL_SSP_USE_CHOLMOD)
+  Cholmod_solver_traits<Cholmod_ordering::METIS> m_supernodal;
+#endif
+};
 
 } // namespace Shear_seamless_parameterization
 } // namespace CGAL

@@ -72,7 +72,7 @@ struct Newton_report
 /// decreases enough. Starting from a locally injective map, every iterate is locally injective.
 /// \tparam Energy a model of `SeamlessEnergy` with face terms (e.g. a `Weighted_sum`)
 /// \tparam SolverTraits a model of `NewtonSolverTraits`
-template <class Energy, class SolverTraits = Eigen_LDLT_solver_traits>
+template <class Energy, class SolverTraits = Default_solver_traits>
 class Newton_optimizer
 {
 public:
@@ -100,10 +100,15 @@ public:
     Newton_report report;
     Eigen::VectorXd g;
     typename Seamless_problem<TriangleMesh>::Matrix H;
+    // symbolic analysis once per pattern: repeated minimize() calls on one problem (the
+    // untangling rounds) reuse it (METIS analysis costs about one factorization)
+    if(m_analyzed_pattern != &problem.pattern() || m_analyzed_nonzeros != problem.pattern().nonZeros())
     {
       const auto t0 = Clock::now();
       if(!m_solver.analyze_pattern(problem.pattern())) { report.code = ERROR_SOLVER_FAILED; return report; }
       report.analysis_seconds = seconds(t0);
+      m_analyzed_pattern = &problem.pattern();
+      m_analyzed_nonzeros = problem.pattern().nonZeros();
     }
     double e = problem.energy(E, y);
     report.initial_energy = report.final_energy = e;
@@ -177,6 +182,8 @@ public:
 private:
   Newton_options m_options;
   SolverTraits m_solver;
+  const void* m_analyzed_pattern = nullptr;
+  Eigen::Index m_analyzed_nonzeros = -1;
 };
 
 } // namespace Shear_seamless_parameterization

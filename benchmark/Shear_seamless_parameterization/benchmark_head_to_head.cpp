@@ -1,0 +1,165 @@
+// Head-to-head mode: our projected Newton on the plain problem other optimizers solve, so that
+// convergence-versus-time curves can be laid over theirs on the same mesh. A disk-topology
+// mesh, no cones, free boundary, a Tutte initial map (uniform weights, boundary on a circle by
+// arc length), pure symmetric Dirichlet (area-weighted mean, minimum 4). One CSV line per
+// iteration: iteration, elapsed seconds (since the start of the optimization, symbolic analysis
+// included), energy, gradient norm, step, and the time of each phase.
+//
+//   benchmark_head_to_head [MESH] [--subdivide N] [--solver default|ldlt|llt|cholmod|cholmod-metis|cholmod-amd]
+//                          [--max-iterations N] [--csv FILE] [--sequential]
+//
+// Default: camelhead.off subdivided once (Loop) = 90,816 triangles, the reference mesh.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+typedef boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+typedef boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+namespace SSP = CGAL::Shear_seamless_parameterization;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+
+typedef SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy> Energy;
+
+template <class Solver>
+static int run(const SSP::Seamless_problem<Mesh>& problem, Eigen::VectorXd y, int max_iterations, std::ostream& csv,
+               const std::string& label)
+{
+  SSP::Newton_options o;
+  o.max_iterations = max_iterations;
+  o.energy_tolerance = 1e-9;
+  SSP::Newton_optimizer<Energy, Solver> newton(o);
+  const Energy E({1.});
+  const auto t0 = std::chrono::steady_clock::now();
+  csv << "iteration,seconds,energy,gradient_norm,step,hessian_seconds,solve_seconds,line_search_seconds\n";
+  csv << "0,0," << std::setprecision(12) << problem.energy(E, y) << ",,,,,\n";
+  auto callback = [&](const SSP::Newton_iteration& it) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    csv << it.iteration << "," << std::setprecision(6) << t << "," << std::setprecision(12) << it.energy << ","
+        << std::setprecision(6) << it.gradient_norm << "," << it.step << "," << it.hessian_seconds << ","
+        << it.solve_seconds << "," << it.line_search_seconds << "\n";
+    return true;
+  };
+  const SSP::Newton_report r = newton.minimize(problem, E, y, callback);
+  double hess = 0., solve = 0., ls = 0.;
+  for(const auto& it : r.history) { hess += it.hessian_seconds; solve += it.solve_seconds; ls += it.line_search_seconds; }
+  const double n = double((std::max<std::size_t>)(r.history.size(), 1));
+  std::cerr << label << ": " << r.iterations << " iterations (" << r.stop_reason << "), E " << std::setprecision(8)
+            << r.initial_energy << " -> " << r.final_energy << ", analysis " << std::setprecision(3)
+            << r.analysis_seconds << " s, per iteration: Hessian " << hess / n << " s, solve " << solve / n
+            << " s, line search " << ls / n << " s; total " << r.total_seconds << " s; flipped "
+            << problem.flipped_faces(problem.x(y)) << "\n";
+  return r.code == SSP::OK ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+int main(int argc, char** argv)
+{
+  std::string input = std::string(SSP_SHARED_MESH_DIR) + "/camelhead.off", solver = "ldlt", csv_name;
+  int subdivide = -1, max_iterations = 100;
+  bool sequential = false;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) { std::cerr << "error: " << a << " needs a value\n"; std::exit(EXIT_FAILURE); }
+      return argv[++i];
+    };
+    if(a == "--subdivide") subdivide = std::atoi(value().c_str());
+    else if(a == "--solver") solver = value();
+    else if(a == "--max-iterations") max_iterations = std::atoi(value().c_str());
+    else if(a == "--csv") csv_name = value();
+    else if(a == "--sequential") sequential = true;
+    else if(a == "-h" || a == "--help")
+    {
+      std::cout << "usage: benchmark_head_to_head [MESH] [--subdivide N] [--solver default|ldlt|llt|cholmod|cholmod-metis|cholmod-amd]\n"
+                   "                              [--max-iterations N] [--csv FILE] [--sequential]\n";
+      return EXIT_SUCCESS;
+    }
+    else input = a;
+  }
+  if(subdivide < 0) subdivide = (argc == 1 || input.find("camelhead.off") != std::string::npos) ? 1 : 0;
+
+  Mesh m;
+  std::string message;
+  if(SSP::read_triangle_mesh(input, m, &message) != SSP::OK) { std::cerr << "error: " << input << ": " << message << "\n"; return EXIT_FAILURE; }
+  if(subdivide > 0) CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivide));
+  std::vector<halfedge_descriptor> border_cycles;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(m, std::back_inserter(border_cycles));
+  const long chi = long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
+  if(border_cycles.size() != 1 || chi != 1)
+  {
+    std::cerr << "error: " << input << " is not a topological disk (" << border_cycles.size() << " border loops, Euler characteristic " << chi << ")\n";
+    return EXIT_FAILURE;
+  }
+  std::cerr << input << " (subdivided " << subdivide << "x): " << num_faces(m) << " triangles, " << num_vertices(m) << " vertices\n";
+
+  // Tutte map (CGAL's barycentric mapping, boundary on a circle by arc length)
+  auto tutte = m.add_property_map<vertex_descriptor, Kernel::Point_2>("v:tutte").first;
+  const auto t_tutte = std::chrono::steady_clock::now();
+  if(SMP::parameterize(m, SMP::Barycentric_mapping_parameterizer_3<Mesh>(), border_cycles.front(), tutte) != SMP::OK)
+  {
+    std::cerr << "error: the Tutte map failed\n";
+    return EXIT_FAILURE;
+  }
+  std::cerr << "Tutte map: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_tutte).count() << " s\n";
+
+  // The free-boundary problem: no seam, zero field: T is the identity but for one pinned vertex.
+  auto seam = m.add_property_map<edge_descriptor, bool>("e:seam", false).first;
+  auto angle = m.add_property_map<face_descriptor, double>("f:angle", 0.).first;
+  auto matching = m.add_property_map<edge_descriptor, int>("e:matching", 0).first;
+  SSP::Seamless_space<Mesh> space;
+  if(space.build(m, seam, angle, matching) != SSP::OK) { std::cerr << "error: " << space.message() << "\n"; return EXIT_FAILURE; }
+  SSP::Seamless_problem<Mesh> problem(m, space);
+  problem.set_parallel(!sequential);
+  // y from the Tutte map: every wedge but the pinned one is one free unknown (coefficient 1)
+  std::vector<Kernel::Point_2> wedge_uv(space.wedge_count());
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) wedge_uv[space.wedge(h)] = get(tutte, target(h, m));
+  std::size_t pinned = 0;
+  for(std::size_t w = 0; w < space.wedge_count(); ++w) if(space.terms(w).empty()) pinned = w;
+  Eigen::VectorXd y(Eigen::Index(problem.dimension()));
+  for(std::size_t w = 0; w < space.wedge_count(); ++w)
+    for(const auto& t : space.terms(w))
+    {
+      y[Eigen::Index(2 * t.first)] = (wedge_uv[w].x() - wedge_uv[pinned].x()) / t.second.real();
+      y[Eigen::Index(2 * t.first + 1)] = (wedge_uv[w].y() - wedge_uv[pinned].y()) / t.second.real();
+    }
+  if(problem.flipped_faces(problem.x(y)) != 0) { std::cerr << "error: the Tutte map has flipped faces\n"; return EXIT_FAILURE; }
+
+  std::ofstream file;
+  if(!csv_name.empty()) file.open(csv_name);
+  std::ostream& csv = csv_name.empty() ? std::cout : file;
+  if(solver == "default") return run<SSP::Default_solver_traits>(problem, y, max_iterations, csv, solver);
+  if(solver == "ldlt") return run<SSP::Eigen_LDLT_solver_traits>(problem, y, max_iterations, csv, solver);
+  if(solver == "llt") return run<SSP::Eigen_LLT_solver_traits>(problem, y, max_iterations, csv, solver);
+#if defined(CGAL_SSP_USE_CHOLMOD)
+  if(solver == "cholmod") return run<SSP::Cholmod_solver_traits<>>(problem, y, max_iterations, csv, solver);
+  if(solver == "cholmod-metis")
+    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>>(problem, y, max_iterations, csv, solver);
+  if(solver == "cholmod-amd")
+    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>>(problem, y, max_iterations, csv, solver);
+#endif
+  std::cerr << "error: unknown or unavailable solver '" << solver << "'\n";
+  return EXIT_FAILURE;
+}
