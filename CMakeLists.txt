@@ -22,6 +22,9 @@ add_library(SSP::Shear_seamless_parameterization ALIAS Shear_seamless_parameteri
 target_include_directories(Shear_seamless_parameterization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(Shear_seamless_parameterization INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+# Pictures (checkerboard, theta map, UV layout) are written as PNG with Debian's libpng.
+find_package(PNG REQUIRED)
+target_link_libraries(Shear_seamless_parameterization INTERFACE PNG::PNG)
 
 if(TARGET CGAL::TBB_support)
   option(SSP_WITH_TBB "Parallel element evaluation with TBB" ON)

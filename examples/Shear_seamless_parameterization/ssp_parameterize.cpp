@@ -6,7 +6,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/IO/png.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
+#include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #include <cstdio>
@@ -28,6 +30,8 @@ static void usage(std::ostream& out)
 {
   out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame|smooth] [--shear-weight W]\n"
          "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet]\n"
+         "                        [--checkerboard F.png] [--theta-map F.png] [--uv-layout F.png] [--figure F.png]\n"
+         "                        [--image-size N]\n"
          "  INPUT            a triangle mesh (OFF, OBJ, PLY, STL); default: " << SSP_DEFAULT_MESH << "\n"
          "  -o FILE          write the mesh with per-corner UVs (v, vt, f v/vt) in the input's order\n"
          "  --energy E       regularization: iso (symmetric Dirichlet, default), mips, frame, smooth\n"
@@ -35,7 +39,13 @@ static void usage(std::ostream& out)
          "  --json FILE      write the statistics as JSON\n"
          "  --max-iterations N  Newton iteration limit (default 100)\n"
          "  --compare        run E_reg alone and lambda E_shear + E_reg from the same start, side by side\n"
-         "  --quiet          no per-iteration lines\n";
+         "  --quiet          no per-iteration lines\n"
+         "  --checkerboard F the checkerboard of the map on the surface, cones marked (PNG)\n"
+         "  --theta-map F    the shear distortion theta per face, 0-20 degrees, with a color bar (PNG)\n"
+         "  --uv-layout F    the UV layout in the plane, faces colored by theta (PNG)\n"
+         "  --figure F       side by side: with --compare E_reg alone vs lambda E_shear + E_reg (checkerboards),\n"
+         "                   otherwise checkerboard and theta map; theta and tau under each (PNG)\n"
+         "  --image-size N   pictures of N x N pixels (default 800)\n";
 }
 
 struct Run
@@ -86,6 +96,8 @@ static bool write_atomically(const std::string& name, const std::string& content
 int main(int argc, char** argv)
 {
   std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso";
+  std::string checkerboard_png, theta_png, layout_png, figure_png;
+  int image_size = 800;
   double shear_weight = 10.;
   int max_iterations = 100;
   bool compare = false, quiet = false;
@@ -103,6 +115,11 @@ int main(int argc, char** argv)
     else if(a == "--shear-weight") shear_weight = std::atof(value("a number").c_str());
     else if(a == "--max-iterations") max_iterations = std::atoi(value("a number").c_str());
     else if(a == "--compare") compare = true;
+    else if(a == "--checkerboard") checkerboard_png = value("a file name");
+    else if(a == "--theta-map") theta_png = value("a file name");
+    else if(a == "--uv-layout") layout_png = value("a file name");
+    else if(a == "--figure") figure_png = value("a file name");
+    else if(a == "--image-size") image_size = std::atoi(value("a number").c_str());
     else if(a == "--quiet") quiet = true;
     else if(!a.empty() && a[0] == '-') { std::cerr << "error: unknown option " << a << "\n"; usage(std::cerr); return EXIT_FAILURE; }
     else input = a;
@@ -113,6 +130,11 @@ int main(int argc, char** argv)
   else if(energy == "frame") options.regularizer = SSP::Regularizer::Frame_alignment;
   else if(energy == "smooth") options.regularizer = SSP::Regularizer::Smoothness;
   else { std::cerr << "error: unknown energy '" << energy << "' (iso, mips, frame or smooth)\n"; return EXIT_FAILURE; }
+  if(image_size < 16 || image_size > 8192)
+  {
+    std::cerr << "error: the image size must be between 16 and 8192 pixels\n";
+    return EXIT_FAILURE;
+  }
   if(!(shear_weight >= 0.) || max_iterations < 0)
   {
     std::cerr << "error: the shear weight and the iteration limit must be non-negative\n";
@@ -139,9 +161,10 @@ int main(int argc, char** argv)
 
   const std::string reg = (energy == "iso") ? "iso" : (energy == "mips" ? "MIPS" : energy);
   std::vector<Run> runs;
+  Surface_mesh copy;  // the E_reg-alone run of --compare
   if(compare)
   {
-    Surface_mesh copy = sm;
+    copy = sm;
     auto uv0 = copy.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
     SSP::Parameterization_options alone = options;
     alone.shear_weight = 0.;
@@ -195,6 +218,57 @@ int main(int argc, char** argv)
     }
     std::cout << "wrote " << output << "\n";
   }
+  // pictures
+  std::vector<std::string> written = {output};
+  auto fail = [&](const std::string& what) {
+    std::cerr << "error: cannot write " << what << "\n";
+    for(const std::string& f : written) if(!f.empty()) std::remove(f.c_str());
+    return EXIT_FAILURE;
+  };
+  if(!checkerboard_png.empty() || !theta_png.empty() || !layout_png.empty() || !figure_png.empty())
+  {
+    SSP::Figure_options fo;
+    fo.width = fo.height = image_size;
+    auto render_mesh_of = [](const Surface_mesh& mesh) {
+      const auto uv = mesh.property_map<halfedge_descriptor, Point_2>("h:uv").first;
+      const auto cones = mesh.property_map<Surface_mesh::Vertex_index, int>("v:cone_index").first;
+      return SSP::make_render_mesh(mesh, uv, cones);
+    };
+    const SSP::Render_mesh rm = render_mesh_of(sm);
+    fo.view = SSP::Orthographic_view::fitting(rm);
+    const std::vector<std::pair<std::string, SSP::Rgb_image (*)(const SSP::Render_mesh&, const SSP::Figure_options&)>> pictures = {
+        {checkerboard_png, &SSP::render_checkerboard}, {theta_png, &SSP::render_theta_map}, {layout_png, &SSP::render_uv_layout}};
+    for(const auto& p : pictures)
+    {
+      if(p.first.empty()) continue;
+      if(SSP::write_png(p.first, p.second(rm, fo)) != SSP::OK) return fail(p.first);
+      written.push_back(p.first);
+      std::cout << "wrote " << p.first << "\n";
+    }
+    if(!figure_png.empty())
+    {
+      auto caption = [](const Run& run) {
+        const auto& d = run.report.distortion;
+        return std::vector<std::string>{run.label, "THETA " + SSP::internal::format_fixed(d.theta_stats.mean, 2) +
+                                                       "  TAU " + SSP::internal::format_fixed(d.tau_stats.mean, 3)};
+      };
+      SSP::Rgb_image figure;
+      if(compare)
+      {
+        // same view and the same checker size for both
+        const SSP::Render_mesh alone = render_mesh_of(copy);
+        fo.checker_size = SSP::checker_size(rm, fo);
+        figure = SSP::side_by_side({SSP::render_checkerboard(alone, fo), SSP::render_checkerboard(rm, fo)},
+                                   {caption(runs[0]), caption(runs[1])});
+      }
+      else
+        figure = SSP::side_by_side({SSP::render_checkerboard(rm, fo), SSP::render_theta_map(rm, fo)},
+                                   {caption(main_run), {"THETA PER FACE (DEGREES)"}});
+      if(SSP::write_png(figure_png, figure) != SSP::OK) return fail(figure_png);
+      written.push_back(figure_png);
+      std::cout << "wrote " << figure_png << "\n";
+    }
+  }
   if(!json.empty())
   {
     std::string text = "[";
@@ -202,9 +276,7 @@ int main(int argc, char** argv)
     text += "]";
     if(!write_atomically(json, text))
     {
-      std::cerr << "error: cannot write " << json << "\n";
-      if(!output.empty()) std::remove(output.c_str());
-      return EXIT_FAILURE;
+      return fail(json);
     }
     std::cout << "wrote " << json << "\n";
   }

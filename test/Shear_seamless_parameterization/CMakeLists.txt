@@ -16,6 +16,11 @@ gtest_discover_tests(test_mesh_io DISCOVERY_TIMEOUT 60)
 if(EXISTS "${SSP_DEFAULT_MESH}")
   add_test(NAME ssp_parameterize_default COMMAND ssp_parameterize --quiet)
   set_tests_properties(ssp_parameterize_default PROPERTIES PASS_REGULAR_EXPRESSION "\\| iso\\+shear \\|[^\n]*\\| 0 \\|")
+  # the pictures: written, and decodable PNGs (the PNG signature)
+  add_test(NAME ssp_parameterize_pictures
+           COMMAND sh -c "rm -f fig.png cb.png th.png uv.png; $<TARGET_FILE:ssp_parameterize> --quiet --compare --max-iterations 20 --image-size 300 --figure fig.png --checkerboard cb.png --theta-map th.png --uv-layout uv.png && for f in fig cb th uv; do head -c 8 $f.png | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a' || exit 1; done && echo pictures-ok"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(ssp_parameterize_pictures PROPERTIES PASS_REGULAR_EXPRESSION "pictures-ok")
 endif()
 if(EXISTS "${SSP_SHARED_MESH_DIR}/camelhead.off")
   add_test(NAME ssp_parameterize_camelhead COMMAND ssp_parameterize ${SSP_SHARED_MESH_DIR}/camelhead.off --quiet)
