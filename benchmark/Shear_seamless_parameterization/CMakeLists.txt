@@ -6,3 +6,7 @@ target_compile_definitions(benchmark_field_cut PRIVATE SSP_SHARED_MESH_DIR="${SS
 add_executable(benchmark_head_to_head benchmark_head_to_head.cpp)
 target_link_libraries(benchmark_head_to_head PRIVATE SSP::Shear_seamless_parameterization)
 target_compile_definitions(benchmark_head_to_head PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+
+add_executable(benchmark_tables benchmark_tables.cpp)
+target_link_libraries(benchmark_tables PRIVATE SSP::Shear_seamless_parameterization)
+target_compile_definitions(benchmark_tables PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")

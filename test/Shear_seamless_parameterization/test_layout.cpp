@@ -325,4 +325,16 @@ TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)
   EXPECT_EQ(e1, e2);
   EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
   EXPECT_EQ(Eigen::MatrixXd(H1 - H2).cwiseAbs().maxCoeff(), 0.);
+  // and with hinge terms (smoothness), evaluated in parallel the same way
+  SSP::Seamless_problem<Mesh> hinged(m, r.space, true);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Smoothness_energy> Smooth;
+  const Smooth S({10., 1.});
+  hinged.set_parallel(true);
+  const double s1 = hinged.evaluate(S, r.y, g1, H1);
+  hinged.set_parallel(false);
+  const double s2 = hinged.evaluate(S, r.y, g2, H2);
+  EXPECT_GT(hinged.hinge_count(), 0u);
+  EXPECT_EQ(s1, s2);
+  EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
+  EXPECT_EQ(Eigen::MatrixXd(H1 - H2).cwiseAbs().maxCoeff(), 0.);
 }

@@ -160,10 +160,12 @@ public:
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
 /// The default model of `NewtonSolverTraits`: the faster of the above for the size at hand,
-/// chosen in `analyze_pattern()`. Measured on this package's benchmark (2 cores, OpenBLAS):
-/// on 22.7k triangles `Eigen_LDLT_solver_traits` factorizes in 0.082 s against CHOLMOD's
-/// 0.096 s; on 90.8k triangles CHOLMOD supernodal with METIS takes 0.38 s against LDLT's
-/// 0.76 s. So CHOLMOD with METIS (when available) above `threshold()` unknowns, LDLT below.
+/// chosen in `analyze_pattern()`. Measured with this package's benchmarks (2 cores, OpenBLAS),
+/// seconds per numeric factorization, LDLT (AMD) vs CHOLMOD supernodal (METIS):
+/// camelhead 22.7k triangles 0.082 vs 0.096, armadillo 52k 0.148 vs 0.249, camelhead
+/// subdivided 90.8k 0.73 vs 0.36; with the hinge terms of the smoothness energy (about 15
+/// entries per row) elephant 5.6k 0.014 vs 0.024, fandisk 12.9k 0.192 vs 0.080.
+/// So CHOLMOD with METIS (when available) where `prefers_supernodal()`, LDLT otherwise.
 ///
 /// \cgalModels `NewtonSolverTraits`
 class Default_solver_traits
@@ -176,6 +178,12 @@ public:
 
   /// the number of unknowns from which the supernodal factorization is used
   static Eigen::Index threshold() { return 60000; }
+  /// whether the supernodal factorization is chosen for `A`: from `threshold()` unknowns on,
+  /// or for dense patterns (hinge terms: 15 entries per row) from 150k non-zeros on
+  static bool prefers_supernodal(const Matrix& A)
+  {
+    return A.rows() >= threshold() || (A.nonZeros() >= 150000 && A.nonZeros() >= 12 * A.rows());
+  }
   /// whether the supernodal (CHOLMOD) factorization was chosen
   bool uses_cholmod() const { return m_cholmod; }
 
@@ -183,7 +191,7 @@ public:
   bool analyze_pattern(const Matrix& A)
   {
 #if defined(CGAL_SSP_USE_CHOLMOD)
-    m_cholmod = A.rows() >= threshold();
+    m_cholmod = prefers_supernodal(A);
     if(m_cholmod) return m_supernodal.analyze_pattern(A);
 #endif
     return m_simplicial.analyze_pattern(A);

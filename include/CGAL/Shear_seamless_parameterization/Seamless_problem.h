@@ -220,24 +220,41 @@ public:
     }
     if constexpr(internal::has_hinge_terms<Energy>::value)
     {
-      Eigen::Matrix<double, 8, 1> g8;
-      Eigen::Matrix<double, 8, 8> H8;
-      for(std::size_t k = 0; k < m_hinges.size(); ++k)
-      {
+      // same scheme as the faces: parallel evaluation into per-hinge buffers, sequential scatter
+      const std::size_t nh = m_hinges.size();
+      m_hinge_value.resize(nh);
+      m_hinge_gradient.resize(nh);
+      m_hinge_hessian.resize(nh);
+      auto hinge = [&](std::size_t k) {
         const Hinge& hg = m_hinges[k];
+        Eigen::Matrix<double, 8, 1> g8;
+        Eigen::Matrix<double, 8, 8> H8;
         Jacobian_pair p;
         p.J1 = jacobian(hg.f1, xx);
         p.J2 = jacobian(hg.f2, xx);
         const double he = E.evaluate_hinge(p, hg.data, &g8, &H8);
-        if(!(he < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
-        e += hg.weight * he;
+        m_hinge_value[k] = he;
+        if(!(he < std::numeric_limits<double>::infinity())) return;
         const Eigen::Matrix<double, 8, 8> P = internal::project_to_psd<8>(H8);
         Eigen::Matrix<double, 8, 12> D = Eigen::Matrix<double, 8, 12>::Zero();
         D.template block<4, 6>(0, 0) = m_triangles[hg.f1].DJ();
         D.template block<4, 6>(4, 6) = m_triangles[hg.f2].DJ();
-        const Eigen::Matrix<double, 12, 1> gx = hg.weight * D.transpose() * g8;
-        const Eigen::Matrix<double, 12, 12> Hx = hg.weight * D.transpose() * P * D;
-        scatter<6>(hinge_wedges(hg), m_hinge_entry_offset[k], gx, Hx, gradient);
+        m_hinge_gradient[k] = hg.weight * D.transpose() * g8;
+        m_hinge_hessian[k] = hg.weight * D.transpose() * P * D;
+      };
+#if defined(CGAL_LINKED_WITH_TBB)
+      if(m_parallel)
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nh, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+          for(std::size_t k = r.begin(); k != r.end(); ++k) hinge(k);
+        });
+      else
+#endif
+        for(std::size_t k = 0; k < nh; ++k) hinge(k);
+      for(std::size_t k = 0; k < nh; ++k)
+      {
+        if(!(m_hinge_value[k] < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+        e += m_hinges[k].weight * m_hinge_value[k];
+        scatter<6>(hinge_wedges(m_hinges[k]), m_hinge_entry_offset[k], m_hinge_gradient[k], m_hinge_hessian[k], gradient);
       }
     }
     // tiny relative regularization: the global rotation (and the scale, for scale-invariant
@@ -406,6 +423,9 @@ private:
   mutable std::vector<double> m_face_value;
   mutable std::vector<Eigen::Matrix<double, 6, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 1>>> m_face_gradient;
   mutable std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>> m_face_hessian;
+  mutable std::vector<double> m_hinge_value;
+  mutable std::vector<Eigen::Matrix<double, 12, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 12, 1>>> m_hinge_gradient;
+  mutable std::vector<Eigen::Matrix<double, 12, 12>, Eigen::aligned_allocator<Eigen::Matrix<double, 12, 12>>> m_hinge_hessian;
 };
 
 } // namespace Shear_seamless_parameterization
