@@ -10,19 +10,11 @@
 //
 // Default: camelhead.off subdivided once (Loop) = 90,816 triangles, the reference mesh.
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
-#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
-#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
-#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include "disk_problem.h"
 
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
-#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
-#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
-#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -31,14 +23,8 @@
 #include <iostream>
 #include <string>
 
-typedef CGAL::Simple_cartesian<double> Kernel;
-typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
-typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
-typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
-typedef boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
-typedef boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+typedef ssp_benchmark::Mesh Mesh;
 namespace SSP = CGAL::Shear_seamless_parameterization;
-namespace SMP = CGAL::Surface_mesh_parameterization;
 
 typedef SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy> Energy;
 
@@ -100,52 +86,14 @@ int main(int argc, char** argv)
   }
   if(subdivide < 0) subdivide = (argc == 1 || input.find("camelhead.off") != std::string::npos) ? 1 : 0;
 
-  Mesh m;
+  ssp_benchmark::Disk_problem disk;
   std::string message;
-  if(SSP::read_triangle_mesh(input, m, &message) != SSP::OK) { std::cerr << "error: " << input << ": " << message << "\n"; return EXIT_FAILURE; }
-  if(subdivide > 0) CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivide));
-  std::vector<halfedge_descriptor> border_cycles;
-  CGAL::Polygon_mesh_processing::extract_boundary_cycles(m, std::back_inserter(border_cycles));
-  const long chi = long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
-  if(border_cycles.size() != 1 || chi != 1)
-  {
-    std::cerr << "error: " << input << " is not a topological disk (" << border_cycles.size() << " border loops, Euler characteristic " << chi << ")\n";
-    return EXIT_FAILURE;
-  }
-  std::cerr << input << " (subdivided " << subdivide << "x): " << num_faces(m) << " triangles, " << num_vertices(m) << " vertices\n";
-
-  // Tutte map (CGAL's barycentric mapping, boundary on a circle by arc length)
-  auto tutte = m.add_property_map<vertex_descriptor, Kernel::Point_2>("v:tutte").first;
-  const auto t_tutte = std::chrono::steady_clock::now();
-  if(SMP::parameterize(m, SMP::Barycentric_mapping_parameterizer_3<Mesh>(), border_cycles.front(), tutte) != SMP::OK)
-  {
-    std::cerr << "error: the Tutte map failed\n";
-    return EXIT_FAILURE;
-  }
-  std::cerr << "Tutte map: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_tutte).count() << " s\n";
-
-  // The free-boundary problem: no seam, zero field: T is the identity but for one pinned vertex.
-  auto seam = m.add_property_map<edge_descriptor, bool>("e:seam", false).first;
-  auto angle = m.add_property_map<face_descriptor, double>("f:angle", 0.).first;
-  auto matching = m.add_property_map<edge_descriptor, int>("e:matching", 0).first;
-  SSP::Seamless_space<Mesh> space;
-  if(space.build(m, seam, angle, matching) != SSP::OK) { std::cerr << "error: " << space.message() << "\n"; return EXIT_FAILURE; }
-  SSP::Seamless_problem<Mesh> problem(m, space);
-  problem.set_parallel(!sequential);
-  // y from the Tutte map: every wedge but the pinned one is one free unknown (coefficient 1)
-  std::vector<Kernel::Point_2> wedge_uv(space.wedge_count());
-  for(auto h : halfedges(m))
-    if(!is_border(h, m)) wedge_uv[space.wedge(h)] = get(tutte, target(h, m));
-  std::size_t pinned = 0;
-  for(std::size_t w = 0; w < space.wedge_count(); ++w) if(space.terms(w).empty()) pinned = w;
-  Eigen::VectorXd y(Eigen::Index(problem.dimension()));
-  for(std::size_t w = 0; w < space.wedge_count(); ++w)
-    for(const auto& t : space.terms(w))
-    {
-      y[Eigen::Index(2 * t.first)] = (wedge_uv[w].x() - wedge_uv[pinned].x()) / t.second.real();
-      y[Eigen::Index(2 * t.first + 1)] = (wedge_uv[w].y() - wedge_uv[pinned].y()) / t.second.real();
-    }
-  if(problem.flipped_faces(problem.x(y)) != 0) { std::cerr << "error: the Tutte map has flipped faces\n"; return EXIT_FAILURE; }
+  if(!disk.build(input, subdivide, message)) { std::cerr << "error: " << input << ": " << message << "\n"; return EXIT_FAILURE; }
+  disk.problem->set_parallel(!sequential);
+  std::cerr << input << " (subdivided " << subdivide << "x): " << num_faces(disk.mesh) << " triangles, " << num_vertices(disk.mesh)
+            << " vertices; Tutte map " << disk.tutte_seconds << " s\n";
+  const SSP::Seamless_problem<Mesh>& problem = *disk.problem;
+  const Eigen::VectorXd& y = disk.y;
 
   std::ofstream file;
   if(!csv_name.empty()) file.open(csv_name);

@@ -178,15 +178,22 @@ public:
   }
 
   /// computes `E(y)`, its gradient in `y` and the PSD-projected Hessian in `y` (lower triangle,
-  /// fixed pattern), plus `regularization` times the mean diagonal on the diagonal
+  /// fixed pattern), plus `regularization` times the mean diagonal on the diagonal:
+  /// `evaluate_elements()` then `assemble()`
   template <class Energy>
   double evaluate(const Energy& E, const Eigen::VectorXd& y, Eigen::VectorXd& gradient, Matrix& hessian,
                   double regularization = 1e-9) const
   {
+    evaluate_elements(E, y);
+    return assemble(gradient, hessian, regularization);
+  }
+
+  /// the first half of `evaluate()`: per-face (and, for hinge energies, per-hinge) energies,
+  /// gradients and projected Hessians in the UVs of their wedges, kept for `assemble()`
+  template <class Energy>
+  void evaluate_elements(const Energy& E, const Eigen::VectorXd& y) const
+  {
     const Eigen::VectorXd xx = x(y);
-    gradient.setZero(Eigen::Index(dimension()));
-    std::fill(m_values.begin(), m_values.end(), 0.);
-    double e = 0.;
     // Element evaluation (the costly part: J-space derivatives, 4x4 eigen-decomposition, chain
     // rule) is independent per face: with TBB it runs in parallel into per-face buffers; the
     // scatter and the sums stay sequential in face order, so the result is bit-identical.
@@ -212,12 +219,7 @@ public:
     else
 #endif
       for(std::size_t i = 0; i < nf; ++i) element(i);
-    for(std::size_t i = 0; i < nf; ++i)
-    {
-      if(!(m_face_value[i] < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
-      e += weight(i) * m_face_value[i];
-      scatter<3>(m_wedges[i], m_entry_offset[i], m_face_gradient[i], m_face_hessian[i], gradient);
-    }
+    m_hinges_evaluated = internal::has_hinge_terms<Energy>::value;
     if constexpr(internal::has_hinge_terms<Energy>::value)
     {
       // same scheme as the faces: parallel evaluation into per-hinge buffers, sequential scatter
@@ -250,13 +252,32 @@ public:
       else
 #endif
         for(std::size_t k = 0; k < nh; ++k) hinge(k);
-      for(std::size_t k = 0; k < nh; ++k)
+    }
+  }
+
+  /// the second half of `evaluate()`: sums the energy and scatters the element gradients and
+  /// Hessians of the last `evaluate_elements()` into the gradient and the fixed pattern, in
+  /// element order (so the result does not depend on how the elements were evaluated);
+  /// returns the energy, `+infinity` if an element is infinite
+  double assemble(Eigen::VectorXd& gradient, Matrix& hessian, double regularization = 1e-9) const
+  {
+    gradient.setZero(Eigen::Index(dimension()));
+    std::fill(m_values.begin(), m_values.end(), 0.);
+    double e = 0.;
+    const std::size_t nf = m_face_value.size();
+    for(std::size_t i = 0; i < nf; ++i)
+    {
+      if(!(m_face_value[i] < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+      e += weight(i) * m_face_value[i];
+      scatter<3>(m_wedges[i], m_entry_offset[i], m_face_gradient[i], m_face_hessian[i], gradient);
+    }
+    if(m_hinges_evaluated)
+      for(std::size_t k = 0; k < m_hinge_value.size(); ++k)
       {
         if(!(m_hinge_value[k] < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
         e += m_hinges[k].weight * m_hinge_value[k];
         scatter<6>(hinge_wedges(m_hinges[k]), m_hinge_entry_offset[k], m_hinge_gradient[k], m_hinge_hessian[k], gradient);
       }
-    }
     // tiny relative regularization: the global rotation (and the scale, for scale-invariant
     // energies) is a null direction of the energy
     double mean_diagonal = 0.;
@@ -424,6 +445,7 @@ private:
   mutable std::vector<Eigen::Matrix<double, 6, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 1>>> m_face_gradient;
   mutable std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>> m_face_hessian;
   mutable std::vector<double> m_hinge_value;
+  mutable bool m_hinges_evaluated = false;
   mutable std::vector<Eigen::Matrix<double, 12, 1>, Eigen::aligned_allocator<Eigen::Matrix<double, 12, 1>>> m_hinge_gradient;
   mutable std::vector<Eigen::Matrix<double, 12, 12>, Eigen::aligned_allocator<Eigen::Matrix<double, 12, 12>>> m_hinge_hessian;
 };
