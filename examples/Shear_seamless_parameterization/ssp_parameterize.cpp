@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef Kernel::Point_2 Point_2;
@@ -31,7 +33,7 @@ static void usage(std::ostream& out)
   out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame|smooth] [--shear-weight W]\n"
          "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet]\n"
          "                        [--checkerboard F.png] [--theta-map F.png] [--uv-layout F.png] [--figure F.png]\n"
-         "                        [--image-size N]\n"
+         "                        [--image-size N] [--view DX,DY,DZ[,UX,UY,UZ]]\n"
          "  INPUT            a triangle mesh (OFF, OBJ, PLY, STL); default: " << SSP_DEFAULT_MESH << "\n"
          "  -o FILE          write the mesh with per-corner UVs (v, vt, f v/vt) in the input's order\n"
          "  --energy E       regularization: iso (symmetric Dirichlet, default), mips, frame, smooth\n"
@@ -45,7 +47,9 @@ static void usage(std::ostream& out)
          "  --uv-layout F    the UV layout in the plane, faces colored by theta (PNG)\n"
          "  --figure F       side by side: with --compare E_reg alone vs lambda E_shear + E_reg (checkerboards),\n"
          "                   otherwise checkerboard and theta map; theta and tau under each (PNG)\n"
-         "  --image-size N   pictures of N x N pixels (default 800)\n";
+         "  --image-size N   pictures of N x N pixels (default 800)\n"
+         "  --view D[,U]     look along direction D (with up vector U) instead of the default view\n"
+         "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n";
 }
 
 struct Run
@@ -98,6 +102,7 @@ int main(int argc, char** argv)
   std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso";
   std::string checkerboard_png, theta_png, layout_png, figure_png;
   int image_size = 800;
+  std::vector<double> view;
   double shear_weight = 10.;
   int max_iterations = 100;
   bool compare = false, quiet = false;
@@ -120,6 +125,14 @@ int main(int argc, char** argv)
     else if(a == "--uv-layout") layout_png = value("a file name");
     else if(a == "--figure") figure_png = value("a file name");
     else if(a == "--image-size") image_size = std::atoi(value("a number").c_str());
+    else if(a == "--view")
+    {
+      std::stringstream list(value("three or six numbers"));
+      std::string item;
+      while(std::getline(list, item, ',')) view.push_back(std::atof(item.c_str()));
+      const bool ok = (view.size() == 3 || view.size() == 6) && std::hypot(view[0], view[1], view[2]) > 0.;
+      if(!ok) { std::cerr << "error: --view needs DX,DY,DZ or DX,DY,DZ,UX,UY,UZ with a non-zero direction\n"; return EXIT_FAILURE; }
+    }
     else if(a == "--quiet") quiet = true;
     else if(!a.empty() && a[0] == '-') { std::cerr << "error: unknown option " << a << "\n"; usage(std::cerr); return EXIT_FAILURE; }
     else input = a;
@@ -236,6 +249,12 @@ int main(int argc, char** argv)
     };
     const SSP::Render_mesh rm = render_mesh_of(sm);
     fo.view = SSP::Orthographic_view::fitting(rm);
+    if(!view.empty())
+    {
+      const Eigen::Vector3d d(view[0], view[1], view[2]);
+      const Eigen::Vector3d up = view.size() == 6 ? Eigen::Vector3d(view[3], view[4], view[5]) : fo.view->up;
+      fo.view = SSP::Orthographic_view::looking_along(d, up, fo.view->center);
+    }
     const std::vector<std::pair<std::string, SSP::Rgb_image (*)(const SSP::Render_mesh&, const SSP::Figure_options&)>> pictures = {
         {checkerboard_png, &SSP::render_checkerboard}, {theta_png, &SSP::render_theta_map}, {layout_png, &SSP::render_uv_layout}};
     for(const auto& p : pictures)

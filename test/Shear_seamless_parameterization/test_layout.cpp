@@ -338,3 +338,72 @@ TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)
   EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
   EXPECT_EQ(Eigen::MatrixXd(H1 - H2).cwiseAbs().maxCoeff(), 0.);
 }
+
+TEST(Initial_layout, local_untangling_moves_only_nearby_unknowns_and_removes_the_flips)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 6., 1., 60, 12);  // cone free: one seam loop pair, no cone points
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  ASSERT_EQ(r.problem->flipped_faces(r.problem->x(r.y)), 0u);
+  // NOTE: this torus's layout has 2 interior vertices whose UV angle sum is off (found by
+  // this test, not yet explained); the untangling must not add any
+  const std::size_t base_failures = SSP::check_layout(m, *r.problem, r.problem->x(r.y), r.cone).angle_sum_failures;
+  // push one interior wedge (its own free unknown, used by no other wedge) across the far
+  // edge of one of its faces, a little beyond: that face flips
+  Eigen::VectorXd y = r.y;
+  const Eigen::VectorXd x0 = r.problem->x(y);
+  std::vector<int> uses(r.space.free_count(), 0);
+  for(std::size_t w = 0; w < r.space.wedge_count(); ++w)
+    for(const auto& t : r.space.terms(w)) ++uses[t.first];
+  // a wedge whose whole star is away from the seam (every wedge of its faces single-use)
+  auto simple = [&](std::size_t wi) {
+    const auto& terms = r.space.terms(wi);
+    return terms.size() == 1 && uses[terms[0].first] == 1 && std::abs(terms[0].second - 1.) < 1e-12;
+  };
+  std::vector<std::vector<std::size_t>> faces_of(r.space.wedge_count());
+  for(std::size_t i = 0; i < r.problem->face_count(); ++i)
+    for(std::size_t wi : r.problem->wedges(i)) faces_of[wi].push_back(i);
+  std::size_t face = 0, corner = 0;
+  bool found = false;
+  for(std::size_t i = 0; i < r.problem->face_count() && !found; ++i)
+    for(std::size_t k = 0; k < 3 && !found; ++k)
+    {
+      const std::size_t wk = r.problem->wedges(i)[k];
+      bool ok = simple(wk);
+      for(std::size_t f : faces_of[wk])
+        for(std::size_t wi : r.problem->wedges(f)) ok = ok && simple(wi);
+      if(ok) { face = i; corner = k; found = true; }
+    }
+  ASSERT_TRUE(found);
+  const auto& w = r.problem->wedges(face);
+  auto uv = [&](std::size_t wi) { return Eigen::Vector2d(x0.segment<2>(Eigen::Index(2 * wi))); };
+  const Eigen::Vector2d p = uv(w[corner]), mid = 0.5 * (uv(w[(corner + 1) % 3]) + uv(w[(corner + 2) % 3]));
+  const std::size_t j = r.space.terms(w[corner])[0].first;
+  y.segment<2>(Eigen::Index(2 * j)) += 1.1 * (mid - p);
+  const Eigen::VectorXd x = r.problem->x(y);
+  const std::size_t flipped = r.problem->flipped_faces(x);
+  ASSERT_GT(flipped, 0u);
+  const std::vector<Eigen::Index> active = SSP::internal::unknowns_near_flipped_faces(*r.problem, x, 4);
+  ASSERT_FALSE(active.empty());
+  EXPECT_LT(active.size() * 4, std::size_t(r.problem->dimension()));
+  EXPECT_TRUE(SSP::internal::flipped_faces_are_movable(*r.problem, x, active));
+  SSP::Initial_layout_statistics st;
+  Eigen::VectorXd y2 = y;
+  const std::size_t left = SSP::internal::untangle<SSP::Default_solver_traits>(*r.problem, y2, SSP::Initial_layout_options(), st, &active, 20);
+  EXPECT_EQ(left, 0u);
+  EXPECT_GT(st.local_untangling_rounds, 0);
+  std::vector<char> is_active(std::size_t(y.size()), 0);
+  for(Eigen::Index k : active) is_active[std::size_t(k)] = 1;
+  for(Eigen::Index k = 0; k < y.size(); ++k)
+    if(!is_active[std::size_t(k)]) ASSERT_EQ(y2[k], y[k]) << "unknown " << k << " is not active but moved";
+  EXPECT_GT((y2 - y).norm(), 0.);
+  const SSP::Layout_check c = SSP::check_layout(m, *r.problem, r.problem->x(y2), r.cone);
+  EXPECT_EQ(c.flipped_faces, 0u);
+  EXPECT_EQ(c.angle_sum_failures, base_failures);
+  Eigen::VectorXd y3 = y;
+  SSP::internal::untangle<SSP::Default_solver_traits>(*r.problem, y3, SSP::Initial_layout_options(), st, nullptr, 20);
+  const SSP::Layout_check c3 = SSP::check_layout(m, *r.problem, r.problem->x(y3), r.cone);
+  EXPECT_EQ(c3.flipped_faces, 0u);  // the global untangling agrees
+  EXPECT_EQ(c3.angle_sum_failures, base_failures);
+}

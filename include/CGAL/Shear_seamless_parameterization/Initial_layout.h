@@ -29,6 +29,8 @@ struct Initial_layout_options
   int max_untangling_rounds = 100;  ///< rounds of (decrease epsilon, a few Newton steps)
   int newton_steps_per_round = 4;   ///< Newton iterations per value of epsilon
   double lambda = 0.5;              ///< area weight of the untangling energy
+  int local_untangling_rings = 4;   ///< rings around flipped faces moved by the local untangling first (0: global only)
+  int max_local_untangling_rounds = 5;  ///< rounds of each local attempt
 };
 
 /// \ingroup PkgShearSeamlessParameterizationLayout
@@ -36,12 +38,13 @@ struct Initial_layout_options
 struct Initial_layout_statistics
 {
   std::size_t flipped_after_poisson = 0;     ///< faces with `det J <= 0` after the Poisson solve
-  std::size_t flipped_after_stiffening = 0;  ///< the same after the stiffening rounds
+  std::size_t flipped_after_stiffening = 0;  ///< the same after the stiffening rounds (and the local untangling, if it finished)
   int stiffening_rounds = 0;                 ///< Poisson re-solves with stiffened weights
   std::size_t flipped_after_untangling = 0;  ///< the same at the end (0 on success)
   int untangling_rounds = 0;                 ///< epsilon values used
   int untangling_newton_iterations = 0;      ///< Newton iterations over all rounds
-  double poisson_seconds = 0.;               ///< Poisson assembly, factorization and solve
+  int local_untangling_rounds = 0;           ///< of the rounds, those of the local attempt
+  double poisson_seconds = 0.;               ///< Poisson assembly, factorizations and solves, local untangling
   double untangling_seconds = 0.;            ///< untangling
   double seam_residual = 0.;                 ///< seamlessness residual of the result
 };
@@ -60,6 +63,117 @@ struct Frame_least_squares_energy
     return R.squaredNorm();
   }
 };
+
+// The unknowns (entries of y) that only move wedges within `rings` rings (through shared
+// wedges) of the flipped faces of x: moving them changes nothing far away.
+template <class TriangleMesh>
+std::vector<Eigen::Index> unknowns_near_flipped_faces(const Seamless_problem<TriangleMesh>& problem,
+                                                      const Eigen::VectorXd& x, int rings)
+{
+  const auto& space = problem.space();
+  const std::size_t nw = space.wedge_count(), nf = problem.face_count();
+  std::vector<std::vector<std::size_t>> faces_of_wedge(nw);
+  for(std::size_t i = 0; i < nf; ++i)
+    for(std::size_t w : problem.wedges(i)) faces_of_wedge[w].push_back(i);
+  std::vector<char> in_face(nf, 0), in_wedge(nw, 0);
+  std::vector<std::size_t> front;
+  for(std::size_t i = 0; i < nf; ++i)
+    if(!(problem.jacobian(i, x).determinant() > 0.)) { in_face[i] = 1; front.push_back(i); }
+  for(int r = 0; r < rings && !front.empty(); ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t i : front)
+      for(std::size_t w : problem.wedges(i))
+        for(std::size_t f : faces_of_wedge[w])
+          if(!in_face[f]) { in_face[f] = 1; next.push_back(f); }
+    front.swap(next);
+  }
+  for(std::size_t i = 0; i < nf; ++i)
+    if(in_face[i]) for(std::size_t w : problem.wedges(i)) in_wedge[w] = 1;
+  // an unknown is local when every wedge whose expression uses it is in the region
+  std::vector<char> used(space.free_count(), 0), outside(space.free_count(), 0);
+  for(std::size_t w = 0; w < nw; ++w)
+    for(const auto& t : space.terms(w))
+    {
+      used[t.first] = 1;
+      if(!in_wedge[w]) outside[t.first] = 1;
+    }
+  std::vector<Eigen::Index> active;
+  for(std::size_t j = 0; j < space.free_count(); ++j)
+    if(used[j] && !outside[j]) { active.push_back(Eigen::Index(2 * j)); active.push_back(Eigen::Index(2 * j + 1)); }
+  return active;
+}
+
+// Untangling (Garanzha et al. 2021): rounds of a few Newton steps on the untangling energy,
+// epsilon decreased as the map improves, until no face is flipped. With `active`, only those
+// entries of y move. Returns the number of flipped faces left, or -1 if a solve failed.
+template <class SolverTraits, class TriangleMesh>
+std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y, const Initial_layout_options& options,
+                     Initial_layout_statistics& st, const std::vector<Eigen::Index>* active, int max_rounds)
+{
+  Eigen::VectorXd x = problem.x(y);
+  auto min_det = [&](const Eigen::VectorXd& xx) {
+    double m = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < problem.face_count(); ++i) m = (std::min)(m, problem.jacobian(i, xx).determinant());
+    return m;
+  };
+  std::size_t flipped = problem.flipped_faces(x);
+  double d_min = min_det(x);
+  double mu = 0.1;
+  double eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-8;
+  Newton_options nopt;
+  nopt.foldover_free = false;
+  nopt.max_iterations = options.newton_steps_per_round;
+  nopt.gradient_tolerance = 1e-12;
+  nopt.energy_tolerance = 0.;
+  Newton_optimizer<Weighted_sum<Untangling_energy>, SolverTraits> newton(nopt);
+  double e_prev = -1.;
+  for(int round = 1; round <= max_rounds && flipped > 0; ++round)
+  {
+    const Weighted_sum<Untangling_energy> E({1.}, Untangling_energy(eps, options.lambda));
+    // stop as soon as no face is flipped: the barrier optimization takes over from there
+    const Newton_report r = newton.minimize(problem, E, y, [&](const Newton_iteration&) {
+      ++st.untangling_newton_iterations;
+      return problem.flipped_faces(problem.x(y)) > 0;
+    }, active);
+    if(r.code != OK) return std::size_t(-1);
+    ++st.untangling_rounds;
+    if(active != nullptr) ++st.local_untangling_rounds;
+    x = problem.x(y);
+    flipped = problem.flipped_faces(x);
+    d_min = min_det(x);
+    // epsilon update of Garanzha et al.: chi(d_min, eps_new) = mu = (1 - sigma) chi(d_min, eps)
+    const double sigma = (e_prev > 0.) ? (std::max)(1. - r.final_energy / e_prev, 0.1) : 0.1;
+    e_prev = r.final_energy;
+    mu = (1. - sigma) * Untangling_energy::chi(d_min, eps);
+    eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-12 * eps;
+  }
+  return flipped;
+}
+
+// Whether every corner of every flipped face of x can move with the `active` unknowns: its
+// wedge's expression is not empty (the pinned wedge) and uses active unknowns only (a cone
+// point, a combination of arc translations, usually does not): otherwise the local untangling
+// cannot help.
+template <class TriangleMesh>
+bool flipped_faces_are_movable(const Seamless_problem<TriangleMesh>& problem, const Eigen::VectorXd& x,
+                               const std::vector<Eigen::Index>& active)
+{
+  std::vector<char> is_active(problem.dimension(), 0);
+  for(Eigen::Index k : active) is_active[std::size_t(k)] = 1;
+  for(std::size_t i = 0; i < problem.face_count(); ++i)
+  {
+    if(problem.jacobian(i, x).determinant() > 0.) continue;
+    for(std::size_t w : problem.wedges(i))
+    {
+      const auto& terms = problem.space().terms(w);
+      if(terms.empty()) return false;
+      for(const auto& t : terms)
+        if(!is_active[2 * t.first]) return false;
+    }
+  }
+  return true;
+}
 
 } // namespace internal
 
@@ -105,7 +219,33 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
       const std::size_t flipped = problem.flipped_faces(x);
       if(round == 0) st.flipped_after_poisson = flipped;
       if(flipped < best_flipped) { best_flipped = flipped; best_y = p; }
-      if(flipped == 0 || round == options.stiffening_rounds) break;
+      if(flipped == 0) break;
+      // A few flipped faces away from cone points: untangle them locally, moving only the
+      // unknowns whose wedges all lie within a few rings (a small block of the Newton system),
+      // and keep this less stiffened, less distorted layout. Horse (97k faces, 2 flips left
+      // after 10 rounds): global untangling 17 iterations, 8 s; local: 0.3 s.
+      if(options.local_untangling_rings > 0)
+      {
+        const std::vector<Eigen::Index> active = internal::unknowns_near_flipped_faces(problem, x, options.local_untangling_rings);
+        if(!active.empty() && active.size() * 10 < std::size_t(problem.dimension()) &&
+           internal::flipped_faces_are_movable(problem, x, active))
+        {
+          std::vector<double> stiffness(problem.face_count());
+          for(std::size_t i = 0; i < problem.face_count(); ++i) stiffness[i] = problem.stiffness(i);
+          problem.reset_stiffness();
+          Eigen::VectorXd y_local = p;
+          const std::size_t left = internal::untangle<SolverTraits>(problem, y_local, options, st, &active,
+                                                                    options.max_local_untangling_rounds);
+          if(left == 0)
+          {
+            best_flipped = 0;
+            best_y = y_local;
+            break;
+          }
+          for(std::size_t i = 0; i < problem.face_count(); ++i) problem.set_stiffness(i, stiffness[i]);
+        }
+      }
+      if(round == options.stiffening_rounds) break;
       st.stiffening_rounds = round + 1;
       // flipped faces weigh twice as much each round, badly fitted ones a little more
       for(std::size_t i = 0; i < problem.face_count(); ++i)
@@ -123,45 +263,14 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
   }
   st.poisson_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  // 2. Untangling.
+  // 2. Untangling (global), unless the local attempt during stiffening finished.
   t0 = Clock::now();
   std::size_t flipped = st.flipped_after_stiffening;
   if(flipped > 0)
   {
-    auto min_det = [&](const Eigen::VectorXd& xx) {
-      double m = std::numeric_limits<double>::infinity();
-      for(std::size_t i = 0; i < problem.face_count(); ++i) m = (std::min)(m, problem.jacobian(i, xx).determinant());
-      return m;
-    };
-    double d_min = min_det(x);
-    double mu = 0.1;
-    double eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-8;
-    Newton_options nopt;
-    nopt.foldover_free = false;
-    nopt.max_iterations = options.newton_steps_per_round;
-    nopt.gradient_tolerance = 1e-12;
-    nopt.energy_tolerance = 0.;
-    Newton_optimizer<Weighted_sum<Untangling_energy>, SolverTraits> newton(nopt);
-    double e_prev = -1.;
-    for(int round = 1; round <= options.max_untangling_rounds && flipped > 0; ++round)
-    {
-      const Weighted_sum<Untangling_energy> E({1.}, Untangling_energy(eps, options.lambda));
-      // stop as soon as no face is flipped: the barrier optimization takes over from there
-      const Newton_report r = newton.minimize(problem, E, y, [&](const Newton_iteration&) {
-        ++st.untangling_newton_iterations;
-        return problem.flipped_faces(problem.x(y)) > 0;
-      });
-      if(r.code != OK) return r.code;
-      st.untangling_rounds = round;
-      x = problem.x(y);
-      flipped = problem.flipped_faces(x);
-      d_min = min_det(x);
-      // epsilon update of Garanzha et al.: chi(d_min, eps_new) = mu = (1 - sigma) chi(d_min, eps)
-      const double sigma = (e_prev > 0.) ? (std::max)(1. - r.final_energy / e_prev, 0.1) : 0.1;
-      e_prev = r.final_energy;
-      mu = (1. - sigma) * Untangling_energy::chi(d_min, eps);
-      eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-12 * eps;
-    }
+    flipped = internal::untangle<SolverTraits>(problem, y, options, st, nullptr, options.max_untangling_rounds);
+    if(flipped == std::size_t(-1)) return ERROR_SOLVER_FAILED;
+    x = problem.x(y);
   }
   st.untangling_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   st.flipped_after_untangling = flipped;

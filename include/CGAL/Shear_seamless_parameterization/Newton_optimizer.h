@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -17,6 +18,58 @@
 
 namespace CGAL {
 namespace Shear_seamless_parameterization {
+
+namespace internal {
+
+// A principal block of the (lower-triangular) Hessian: the rows and columns of the active
+// unknowns, with its own LDLT; the Newton direction is zero outside the block.
+class Active_block
+{
+public:
+  typedef Eigen::SparseMatrix<double> Matrix;
+
+  void init(const std::vector<Eigen::Index>& active, const Matrix& pattern)
+  {
+    m_local.assign(std::size_t(pattern.rows()), -1);
+    m_active = active;
+    // ascending, so the block of the lower triangle is the lower triangle of the block
+    std::sort(m_active.begin(), m_active.end());
+    m_active.erase(std::unique(m_active.begin(), m_active.end()), m_active.end());
+    for(std::size_t k = 0; k < m_active.size(); ++k) m_local[std::size_t(m_active[k])] = Eigen::Index(k);
+    m_analyzed = false;
+  }
+
+  bool solve(const Matrix& H, const Eigen::VectorXd& g, Eigen::VectorXd& p)
+  {
+    const Eigen::Index n = Eigen::Index(m_active.size());
+    std::vector<Eigen::Triplet<double>> t;
+    Eigen::VectorXd b(n);
+    for(Eigen::Index k = 0; k < n; ++k)
+    {
+      const Eigen::Index c = m_active[std::size_t(k)];
+      b[k] = -g[c];
+      for(Matrix::InnerIterator it(H, c); it; ++it)
+        if(m_local[std::size_t(it.row())] >= 0) t.emplace_back(m_local[std::size_t(it.row())], k, it.value());
+    }
+    Matrix A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    if(!m_analyzed) { m_solver.analyzePattern(A); m_analyzed = true; }
+    m_solver.factorize(A);
+    if(m_solver.info() != Eigen::Success || !(m_solver.vectorD().array() > 0.).all()) return false;
+    const Eigen::VectorXd q = m_solver.solve(b);
+    if(!q.allFinite()) return false;
+    p.setZero(H.rows());
+    for(Eigen::Index k = 0; k < n; ++k) p[m_active[std::size_t(k)]] = q[k];
+    return true;
+  }
+
+private:
+  std::vector<Eigen::Index> m_local, m_active;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
+  bool m_analyzed = false;
+};
+
+} // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
 /// Options of `Newton_optimizer`.
@@ -90,9 +143,14 @@ public:
 
   /// minimizes `E` over `y`, starting from `y` (which must have finite energy, i.e. be
   /// locally injective for barrier energies), and writes the result into `y`
+  ///
+  /// With `active` not null, only the listed entries of `y` move (a block of the Newton
+  /// system: the Hessian's rows and columns of `active`, factorized by a simplicial LDLT of
+  /// its own); the others stay fixed. Used to untangle a few faces without factorizing the
+  /// whole system.
   template <class TriangleMesh>
   Newton_report minimize(const Seamless_problem<TriangleMesh>& problem, const Energy& E, Eigen::VectorXd& y,
-                         const Callback& callback = Callback())
+                         const Callback& callback = Callback(), const std::vector<Eigen::Index>* active = nullptr)
   {
     typedef std::chrono::steady_clock Clock;
     auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -102,7 +160,9 @@ public:
     typename Seamless_problem<TriangleMesh>::Matrix H;
     // symbolic analysis once per pattern: repeated minimize() calls on one problem (the
     // untangling rounds) reuse it (METIS analysis costs about one factorization)
-    if(m_analyzed_pattern != &problem.pattern() || m_analyzed_nonzeros != problem.pattern().nonZeros())
+    internal::Active_block block;
+    if(active != nullptr) block.init(*active, problem.pattern());
+    if(active == nullptr && (m_analyzed_pattern != &problem.pattern() || m_analyzed_nonzeros != problem.pattern().nonZeros()))
     {
       const auto t0 = Clock::now();
       if(!m_solver.analyze_pattern(problem.pattern())) { report.code = ERROR_SOLVER_FAILED; return report; }
@@ -135,11 +195,12 @@ public:
       }
       t0 = Clock::now();
       Eigen::VectorXd p;
-      bool ok = m_solver.factorize(H) && m_solver.solve(-g, p);
+      auto solve = [&]() { return active != nullptr ? block.solve(H, g, p) : (m_solver.factorize(H) && m_solver.solve(-g, p)); };
+      bool ok = solve();
       for(double reg = 1e-6; !ok && reg < 1.; reg *= 100.)  // rare: numerically indefinite
       {
         problem.evaluate(E, y, g, H, reg);
-        ok = m_solver.factorize(H) && m_solver.solve(-g, p);
+        ok = solve();
       }
       rec.solve_seconds = seconds(t0);
       if(!ok) { report.code = ERROR_SOLVER_FAILED; report.stop_reason = "factorization failed"; break; }
