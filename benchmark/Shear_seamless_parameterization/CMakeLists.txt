@@ -1,15 +1,9 @@
 # Benchmarks (off by default: -DSSP_BUILD_BENCHMARKS=ON). They read ../shared/data/meshes.
-add_executable(benchmark_field_cut benchmark_field_cut.cpp)
-target_link_libraries(benchmark_field_cut PRIVATE SSP::Shear_seamless_parameterization)
-target_compile_definitions(benchmark_field_cut PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
-
-add_executable(benchmark_head_to_head benchmark_head_to_head.cpp)
-target_link_libraries(benchmark_head_to_head PRIVATE SSP::Shear_seamless_parameterization)
-target_compile_definitions(benchmark_head_to_head PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
-
-add_executable(benchmark_tables benchmark_tables.cpp)
-target_link_libraries(benchmark_tables PRIVATE SSP::Shear_seamless_parameterization)
-target_compile_definitions(benchmark_tables PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+foreach(name benchmark_field_cut benchmark_head_to_head benchmark_tables)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE SSP::Shear_seamless_parameterization)
+  target_compile_definitions(${name} PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+endforeach()
 
 # Google Benchmark micro-benchmarks of the per-iteration phases (libbenchmark-dev)
 find_package(benchmark QUIET)

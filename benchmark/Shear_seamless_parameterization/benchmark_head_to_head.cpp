@@ -48,13 +48,11 @@ static int run(const SSP::Seamless_problem<Mesh>& problem, Eigen::VectorXd y, in
     return true;
   };
   const SSP::Newton_report r = newton.minimize(problem, E, y, callback);
-  double hess = 0., solve = 0., ls = 0.;
-  for(const auto& it : r.history) { hess += it.hessian_seconds; solve += it.solve_seconds; ls += it.line_search_seconds; }
-  const double n = double((std::max<std::size_t>)(r.history.size(), 1));
+  const SSP::Newton_iteration mean = r.mean_times();
   std::cerr << label << ": " << r.iterations << " iterations (" << r.stop_reason << "), E " << std::setprecision(8)
             << r.initial_energy << " -> " << r.final_energy << ", analysis " << std::setprecision(3)
-            << r.analysis_seconds << " s, per iteration: Hessian " << hess / n << " s, solve " << solve / n
-            << " s, line search " << ls / n << " s; total " << r.total_seconds << " s; flipped "
+            << r.analysis_seconds << " s, per iteration: Hessian " << mean.hessian_seconds << " s, solve " << mean.solve_seconds
+            << " s, line search " << mean.line_search_seconds << " s; total " << r.total_seconds << " s; flipped "
             << problem.flipped_faces(problem.x(y)) << "\n";
   return r.code == SSP::OK ? EXIT_SUCCESS : EXIT_FAILURE;
 }

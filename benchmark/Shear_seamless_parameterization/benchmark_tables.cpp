@@ -17,6 +17,7 @@
 
 #include <CGAL/Shear_seamless_parameterization/IO/png.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
@@ -129,16 +130,6 @@ std::string markdown(const std::vector<Row>& rows, int table)
   return o.str();
 }
 
-bool write_atomically(const std::string& name, const std::string& content)
-{
-  const std::string tmp = name + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if(!(out << content)) { out.close(); std::remove(tmp.c_str()); return false; }
-  }
-  if(std::rename(tmp.c_str(), name.c_str()) != 0) { std::remove(tmp.c_str()); return false; }
-  return true;
-}
 
 } // namespace
 
@@ -256,11 +247,10 @@ int main(int argc, char** argv)
       r.seam_residual = rep.seam_residual;
       r.iterations = rep.newton.iterations;
       r.stop = rep.newton.stop_reason;
-      for(const auto& it : rep.newton.history) { r.hessian += it.hessian_seconds; r.solve += it.solve_seconds; r.line_search += it.line_search_seconds; }
-      const double n = double((std::max<std::size_t>)(rep.newton.history.size(), 1));
-      r.hessian /= n;
-      r.solve /= n;
-      r.line_search /= n;
+      const SSP::Newton_iteration mean = rep.newton.mean_times();
+      r.hessian = mean.hessian_seconds;
+      r.solve = mean.solve_seconds;
+      r.line_search = mean.line_search_seconds;
       r.total = rep.optimization_seconds;
       rows.push_back(r);
       results[c.name] = x;
@@ -330,9 +320,9 @@ int main(int argc, char** argv)
   }
   js << "]\n";
   bool ok = true;
-  if(!md_file.empty()) ok = write_atomically(md_file, md.str()) && ok;
-  if(!json_file.empty()) ok = write_atomically(json_file, js.str()) && ok;
-  if(!csv_file.empty()) ok = write_atomically(csv_file, csv.str()) && ok;
+  if(!md_file.empty()) ok = SSP::write_text_file(md_file, md.str()) == SSP::OK && ok;
+  if(!json_file.empty()) ok = SSP::write_text_file(json_file, js.str()) == SSP::OK && ok;
+  if(!csv_file.empty()) ok = SSP::write_text_file(csv_file, csv.str()) == SSP::OK && ok;
   if(!ok) { std::cerr << "error: cannot write an output file\n"; return EXIT_FAILURE; }
   std::size_t flipped = 0;
   for(const Row& r : rows) flipped += r.flipped;

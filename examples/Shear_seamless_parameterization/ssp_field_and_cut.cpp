@@ -15,6 +15,7 @@
 #include <CGAL/Shear_seamless_parameterization/Cross_field.h>
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
 #include <cstdlib>
@@ -34,12 +35,7 @@ namespace SSP = CGAL::Shear_seamless_parameterization;
 
 static bool write_atomically(const std::string& name, const std::string& content)
 {
-  const std::string tmp = name + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if(!(out << content)) { std::remove(tmp.c_str()); return false; }
-  }
-  return std::rename(tmp.c_str(), name.c_str()) == 0;
+  return SSP::write_text_file(name, content) == SSP::OK;
 }
 
 int main(int argc, char** argv)

@@ -8,6 +8,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/IO/png.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
@@ -66,9 +67,7 @@ static std::string json_of(const std::string& input, const Run& run)
     if(std::isfinite(v)) s << std::setprecision(10) << v; else s << "null";
     return s.str();
   };
-  double hess = 0., solve = 0., ls = 0.;
-  for(const auto& it : r.newton.history) { hess += it.hessian_seconds; solve += it.solve_seconds; ls += it.line_search_seconds; }
-  const double n = double((std::max<std::size_t>)(r.newton.history.size(), 1));
+  const SSP::Newton_iteration mean = r.newton.mean_times();
   std::ostringstream o;
   o << "{\"mesh\": \"" << input << "\", \"configuration\": \"" << run.label << "\", \"faces\": " << r.topology.faces
     << ", \"vertices\": " << r.topology.vertices << ", \"genus\": " << r.topology.genus
@@ -77,8 +76,8 @@ static std::string json_of(const std::string& input, const Run& run)
     << ", \"theta_max\": " << num(r.distortion.theta_stats.max) << ", \"tau_mean\": " << num(r.distortion.tau_stats.mean)
     << ", \"k_mean\": " << num(r.distortion.k_stats.mean) << ", \"xi_mean\": " << num(r.distortion.xi_stats.mean)
     << ", \"flipped_faces\": " << r.flipped_faces << ", \"seam_residual\": " << num(r.seam_residual)
-    << ", \"iterations\": " << r.newton.iterations << ", \"hessian_seconds_per_iteration\": " << num(hess / n)
-    << ", \"solve_seconds_per_iteration\": " << num(solve / n) << ", \"line_search_seconds_per_iteration\": " << num(ls / n)
+    << ", \"iterations\": " << r.newton.iterations << ", \"hessian_seconds_per_iteration\": " << num(mean.hessian_seconds)
+    << ", \"solve_seconds_per_iteration\": " << num(mean.solve_seconds) << ", \"line_search_seconds_per_iteration\": " << num(mean.line_search_seconds)
     << ", \"field_seconds\": " << num(r.field_seconds) << ", \"cut_seconds\": " << num(r.cut_seconds)
     << ", \"space_seconds\": " << num(r.space_seconds) << ", \"layout_seconds\": " << num(r.layout_seconds)
     << ", \"optimization_seconds\": " << num(r.optimization_seconds) << ", \"total_seconds\": " << num(r.total_seconds)
@@ -86,16 +85,6 @@ static std::string json_of(const std::string& input, const Run& run)
   return o.str();
 }
 
-static bool write_atomically(const std::string& name, const std::string& content)
-{
-  const std::string tmp = name + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if(!(out << content << "\n")) { out.close(); std::remove(tmp.c_str()); return false; }
-  }
-  if(std::rename(tmp.c_str(), name.c_str()) != 0) { std::remove(tmp.c_str()); return false; }
-  return true;
-}
 
 int main(int argc, char** argv)
 {
@@ -208,13 +197,11 @@ int main(int argc, char** argv)
   for(const Run& run : runs)
   {
     const auto& q = run.report;
-    double hess = 0., solve = 0.;
-    for(const auto& it : q.newton.history) { hess += it.hessian_seconds; solve += it.solve_seconds; }
-    const double n = double((std::max<std::size_t>)(q.newton.history.size(), 1));
+    const SSP::Newton_iteration mean = q.newton.mean_times();
     std::cout << std::fixed << "| " << run.label << " | " << std::setprecision(2) << q.distortion.theta_stats.mean
               << " | " << std::setprecision(3) << q.distortion.tau_stats.mean << " | " << q.distortion.k_stats.mean
-              << " | " << q.distortion.xi_stats.mean << " | " << q.newton.iterations << " | " << hess / n << " | "
-              << solve / n << " | " << std::setprecision(2) << q.total_seconds << " | " << q.flipped_faces << " |\n";
+              << " | " << q.distortion.xi_stats.mean << " | " << q.newton.iterations << " | " << mean.hessian_seconds << " | "
+              << mean.solve_seconds << " | " << std::setprecision(2) << q.total_seconds << " | " << q.flipped_faces << " |\n";
   }
   std::cout << "\nseam residual " << std::scientific << std::setprecision(2) << r.seam_residual << std::fixed
             << ", times: field " << std::setprecision(3) << r.field_seconds << " s, cut " << r.cut_seconds
@@ -293,7 +280,7 @@ int main(int argc, char** argv)
     std::string text = "[";
     for(std::size_t i = 0; i < runs.size(); ++i) text += (i ? ",\n " : "") + json_of(input, runs[i]);
     text += "]";
-    if(!write_atomically(json, text))
+    if(SSP::write_text_file(json, text + "\n") != SSP::OK)
     {
       return fail(json);
     }

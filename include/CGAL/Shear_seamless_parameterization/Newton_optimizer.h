@@ -112,6 +112,24 @@ struct Newton_report
   double total_seconds = 0.;          ///< total time
   std::vector<Newton_iteration> history;  ///< one entry per iteration
   const char* stop_reason = "";       ///< why it stopped
+
+  /// the mean over the iterations of `history` of the Hessian, solve and line search times
+  /// (`hessian_seconds`, `solve_seconds`, `line_search_seconds`); zeros without iterations
+  Newton_iteration mean_times() const
+  {
+    Newton_iteration m;
+    for(const Newton_iteration& it : history)
+    {
+      m.hessian_seconds += it.hessian_seconds;
+      m.solve_seconds += it.solve_seconds;
+      m.line_search_seconds += it.line_search_seconds;
+    }
+    const double n = double((std::max<std::size_t>)(history.size(), 1));
+    m.hessian_seconds /= n;
+    m.solve_seconds /= n;
+    m.line_search_seconds /= n;
+    return m;
+  }
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer

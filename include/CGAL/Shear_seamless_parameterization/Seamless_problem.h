@@ -211,14 +211,7 @@ public:
       m_face_gradient[i] = w * m_triangles[i].pull_back_gradient(gJ);
       m_face_hessian[i] = w * m_triangles[i].pull_back_hessian(internal::project_to_psd<4>(HJ));
     };
-#if defined(CGAL_LINKED_WITH_TBB)
-    if(m_parallel)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t i = r.begin(); i != r.end(); ++i) element(i);
-      });
-    else
-#endif
-      for(std::size_t i = 0; i < nf; ++i) element(i);
+    for_each_element(nf, 1024, element);
     m_hinges_evaluated = internal::has_hinge_terms<Energy>::value;
     if constexpr(internal::has_hinge_terms<Energy>::value)
     {
@@ -244,14 +237,7 @@ public:
         m_hinge_gradient[k] = hg.weight * D.transpose() * g8;
         m_hinge_hessian[k] = hg.weight * D.transpose() * P * D;
       };
-#if defined(CGAL_LINKED_WITH_TBB)
-      if(m_parallel)
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nh, 512), [&](const tbb::blocked_range<std::size_t>& r) {
-          for(std::size_t k = r.begin(); k != r.end(); ++k) hinge(k);
-        });
-      else
-#endif
-        for(std::size_t k = 0; k < nh; ++k) hinge(k);
+      for_each_element(nh, 512, hinge);
     }
   }
 
@@ -334,6 +320,23 @@ private:
   // For the corners' wedges w (3 for a face, 6 for a hinge), visit the Hessian entries
   // (y-row >= y-col) in a fixed order, calling f(row, col, a, r, b, s, ca, cb) with corner a,
   // component r, corner b, component s, and the 2x2 blocks' complex coefficients.
+  // f(i) for i in [0, n): in parallel chunks of `grain` with TBB (when enabled), else in order
+  template <class F>
+  void for_each_element(std::size_t n, std::size_t grain, const F& f) const
+  {
+#if defined(CGAL_LINKED_WITH_TBB)
+    if(m_parallel)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    (void)grain;
+    for(std::size_t i = 0; i < n; ++i) f(i);
+  }
+
   template <std::size_t N, class F>
   void for_each_entry(const std::array<std::size_t, N>& w, F&& f) const
   {

@@ -6,12 +6,13 @@
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_IO_WRITE_OBJ_WITH_UV_H
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iomanip>
 #include <string>
 
@@ -34,10 +35,8 @@ template <class TriangleMesh, class VertexPointMap, class CornerUV>
 Error_code write_obj_with_uv(const std::string& filename, const TriangleMesh& tm,
                              VertexPointMap vpm, CornerUV corner_uv)
 {
-  const std::string tmp = filename + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
-    if(!out) return ERROR_CANNOT_WRITE_FILE;
     out << std::setprecision(17);
     out << "# written by Shear_seamless_parameterization\n";
     auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
@@ -62,20 +61,8 @@ Error_code write_obj_with_uv(const std::string& filename, const TriangleMesh& tm
         out << " " << get(vindex, target(h, tm)) << "/" << ++corner;
       out << "\n";
     }
-    out.flush();
-    if(!out)
-    {
-      out.close();
-      std::remove(tmp.c_str());
-      return ERROR_CANNOT_WRITE_FILE;
-    }
   }
-  if(std::rename(tmp.c_str(), filename.c_str()) != 0)
-  {
-    std::remove(tmp.c_str());
-    return ERROR_CANNOT_WRITE_FILE;
-  }
-  return OK;
+  return write_text_file(filename, out.str());
 }
 
 } // namespace Shear_seamless_parameterization
