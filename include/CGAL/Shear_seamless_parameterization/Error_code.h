@@ -25,7 +25,12 @@ enum Error_code
   ERROR_SOLVER_FAILED,               ///< a sparse factorization or solve failed
   ERROR_FLIPPED_FACES,               ///< the map has faces with non-positive Jacobian determinant
   ERROR_CANNOT_WRITE_FILE,           ///< an output file could not be written
-  ERROR_WRONG_PARAMETER              ///< a parameter is out of its range
+  ERROR_WRONG_PARAMETER,             ///< a parameter is out of its range
+  ERROR_INVALID_CONES,               ///< given cone indices break Poincare-Hopf (sum != 4 chi) or are unrealizable
+  ERROR_INVALID_CUT,                 ///< given seams do not cut the mesh into one disk through every cone
+  ERROR_INVALID_FIELD,               ///< a given field (frame angles, matchings) is not finite or inconsistent
+  ERROR_INVALID_START_MAP,           ///< a given start map is not seamless, not finite or has flipped faces
+  ERROR_CANCELLED                    ///< a visitor asked to stop
 };
 
 /// \ingroup PkgShearSeamlessParameterizationEnums
@@ -46,10 +51,15 @@ inline const char* get_error_message(int code)
     "A sparse linear solve failed",
     "The map has flipped (inverted or degenerate) faces",
     "Cannot write the output file",
-    "A parameter is out of range"};
-  static_assert(sizeof(messages) / sizeof(messages[0]) == ERROR_WRONG_PARAMETER + 1,
+    "A parameter is out of range",
+    "The given cone indices are inconsistent (their sum must be 4 times the Euler characteristic)",
+    "The given seams do not cut the mesh into one topological disk through every cone",
+    "The given cross field (frame angles or matchings) is not finite or inconsistent",
+    "The given start map is not seamless, not finite or has flipped faces",
+    "Cancelled"};
+  static_assert(sizeof(messages) / sizeof(messages[0]) == ERROR_CANCELLED + 1,
                 "the message table must have one entry per Error_code");
-  if(code < 0 || code > ERROR_WRONG_PARAMETER) return "Unknown error";
+  if(code < 0 || code > ERROR_CANCELLED) return "Unknown error";
   return messages[code];
 }
 
