@@ -1,9 +1,17 @@
 # Benchmarks (off by default: -DSSP_BUILD_BENCHMARKS=ON). They read ../shared/data/meshes.
-foreach(name benchmark_field_cut benchmark_head_to_head benchmark_tables)
+foreach(name benchmark_field_cut benchmark_head_to_head)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE SSP::Shear_seamless_parameterization)
   target_compile_definitions(${name} PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
 endforeach()
+# benchmark_tables writes pictures (--pictures): it needs SSP::Rendering (libpng)
+if(TARGET SSP::Rendering)
+  add_executable(benchmark_tables benchmark_tables.cpp)
+  target_link_libraries(benchmark_tables PRIVATE SSP::Rendering)
+  target_compile_definitions(benchmark_tables PRIVATE SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}")
+else()
+  message(STATUS "benchmark_tables skipped: it needs libpng (target SSP::Rendering)")
+endif()
 
 # Google Benchmark micro-benchmarks of the per-iteration phases (libbenchmark-dev)
 find_package(benchmark QUIET)
