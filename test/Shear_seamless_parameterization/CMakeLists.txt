@@ -10,7 +10,7 @@ set(SSP_TEST_DEFINITIONS CGAL_DEBUG SSP_SHARED_MESH_DIR="${SSP_SHARED_MESH_DIR}"
 # Few, fat test executables: CGAL headers compile slowly.
 function(ssp_gtest name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE SSP::Shear_seamless_parameterization GTest::gtest_main $<TARGET_NAME_IF_EXISTS:SSP::Rendering>)
   target_compile_definitions(${name} PRIVATE ${SSP_TEST_DEFINITIONS})
   gtest_discover_tests(${name} TEST_FILTER "-*.shared_*" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
   gtest_discover_tests(${name} TEST_FILTER "*.shared_*" DISCOVERY_TIMEOUT 60
