@@ -5,9 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${1:-build}"
 PKGS="g++ cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libtbb-dev libsuitesparse-dev \
-libgtest-dev libgmock-dev libbenchmark-dev libpng-dev doxygen libopenblas0-pthread python3"
+libgtest-dev libgmock-dev libbenchmark-dev libpng-dev doxygen libjs-mathjax libopenblas0-pthread python3"
 # libopenblas0-pthread: CHOLMOD's supernodal factorization runs in BLAS; with OpenBLAS it is
 # 2x faster than Eigen's simplicial LDLT on 90k triangles (reference BLAS: slower than LDLT).
+# libjs-mathjax: the formulas of the Doxygen manual (target ssp_doc) without internet access.
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
