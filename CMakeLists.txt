@@ -118,8 +118,11 @@ endif()
 # API documentation: `cmake --build build --target ssp_doc`. Zero warnings is a CTest test.
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
+  # (into doc/html of the source tree, as the README says; the Doxyfile's OUTPUT_DIRECTORY is
+  # $(SSP_DOC_OUTPUT), empty = the working folder)
   add_custom_target(ssp_doc
-    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc/Shear_seamless_parameterization/Doxyfile
+    COMMAND ${CMAKE_COMMAND} -E env SSP_DOC_OUTPUT=${CMAKE_CURRENT_SOURCE_DIR}/doc
+            ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc/Shear_seamless_parameterization/Doxyfile
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Doxygen API documentation")
   if(BUILD_TESTING)
