@@ -1489,3 +1489,142 @@ TEST(Face_jacobians, identity_map_of_a_planar_mesh)
     EXPECT_NEAR(SSP::shear_distortion(J[i]), 0.0, 1e-6);  // rotation: no shear... of the axes
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Texture coordinates kept per corner (Read_options::read_texture_coordinates, issue 11)
+
+namespace {
+
+// every corner of `m` has the UV that the file gives its (input face, input vertex)
+void expect_corner_uvs(const Mesh& m, const std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>>& uv)
+{
+  const auto input_uv = m.property_map<halfedge_descriptor, Kernel::Point_2>("h:input_uv");
+  ASSERT_TRUE(input_uv.second);
+  const auto vi = m.property_map<vertex_descriptor, std::size_t>("v:input_index").first;
+  const auto fi = m.property_map<face_descriptor, std::size_t>("f:input_face").first;
+  std::size_t checked = 0;
+  for(face_descriptor f : faces(m))
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    {
+      const auto key = std::make_pair(get(fi, f), get(vi, target(h, m)));
+      const auto it = uv.find(key);
+      ASSERT_TRUE(it != uv.end()) << "face " << key.first << " vertex " << key.second;
+      EXPECT_EQ(get(input_uv.first, h).x(), it->second.first) << "face " << key.first << " vertex " << key.second;
+      EXPECT_EQ(get(input_uv.first, h).y(), it->second.second) << "face " << key.first << " vertex " << key.second;
+      ++checked;
+    }
+  EXPECT_EQ(checked, 3 * num_faces(m));
+}
+
+SSP::Read_options with_uv()
+{
+  SSP::Read_options o;
+  o.read_texture_coordinates = true;
+  return o;
+}
+
+} // namespace
+
+TEST(Read_triangle_mesh, obj_texture_coordinates_are_kept_per_corner)
+{
+  // two quads and a hexagon, v/vt/vn, v/vt and relative indices; the right quad is a chart
+  // of its own (its own vt on the shared edge: a seam), the third face is reversed
+  const char* obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+      "v 3 0 0\nv 4 0.5 0\nv 4 1.5 0\nv 3 2 0\nv 2 1.5 0\n"
+      "vt 0 0\nvt 0.5 0\nvt 0.5 0.5\nvt 0 0.5\n"          // 1-4: left quad
+      "vt 0.6 0\nvt 0.9 0\nvt 0.9 0.5\nvt 0.6 0.5\n"      // 5-8: right quad
+      "vt 0.25 0.6\nvt 0.2 0.65\nvt 0.2 0.75 1\nvt 0.25 0.8\nvt 0.3 0.75\n"  // 9-13: hexagon (w ignored)
+      "vn 0 0 1\n"
+      "f 1/1/1 2/2/1 3/3/1 4/4/1\n"
+      "f 2/5 5/6 6/7 3/8\n"
+      "f 6/-3 11/-2 10/-1 9/12 8/11 7/10\n"      // clockwise: reoriented (vt 11 12 13 12 11 10)
+      "f 5/6 7/9 6/7\n";
+  const std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>> expected = {
+      {{0, 0}, {0, 0}},      {{0, 1}, {0.5, 0}},   {{0, 2}, {0.5, 0.5}}, {{0, 3}, {0, 0.5}},
+      {{1, 1}, {0.6, 0}},    {{1, 4}, {0.9, 0}},   {{1, 5}, {0.9, 0.5}}, {{1, 2}, {0.6, 0.5}},
+      {{2, 5}, {0.2, 0.75}}, {{2, 10}, {0.25, 0.8}}, {{2, 9}, {0.3, 0.75}}, {{2, 8}, {0.25, 0.8}},
+      {{2, 7}, {0.2, 0.75}}, {{2, 6}, {0.2, 0.65}},
+      {{3, 4}, {0.9, 0}},    {{3, 6}, {0.25, 0.6}}, {{3, 5}, {0.9, 0.5}}};
+  Mesh m;
+  SSP::Read_report report;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("uv.obj", obj), m, with_uv(), &report, &msg), SSP::OK) << msg;
+  EXPECT_TRUE(report.has_corner_uv);
+  EXPECT_TRUE(report.texture_coordinates_on_every_face);
+  EXPECT_EQ(report.faces_without_texture_coordinates, 0u);
+  EXPECT_EQ(report.input_texture_coordinates, 13u);
+  EXPECT_EQ(report.distinct_texture_coordinates, 13u);
+  EXPECT_EQ(report.triangulated_faces, 3u);
+  EXPECT_EQ(report.reoriented_faces, 1u);
+  EXPECT_EQ(num_faces(m), 2u + 2u + 4u + 1u);
+  expect_corner_uvs(m, expected);
+  EXPECT_TRUE(contains(msg, "13 texture coordinates (vt) kept per face corner in h:input_uv")) << msg;
+  EXPECT_TRUE(contains(msg, "1 normals (vn) ignored")) << msg;
+  EXPECT_FALSE(contains(msg, "texture coordinates (vt), ")) << msg;
+  // the default: no map, the vt counted and ignored as before
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("uv.obj", obj), m, SSP::Read_options(), &report, &msg), SSP::OK);
+  EXPECT_FALSE(report.has_corner_uv);
+  EXPECT_FALSE((m.property_map<halfedge_descriptor, Kernel::Point_2>("h:input_uv").second));
+  EXPECT_TRUE(contains(msg, "13 texture coordinates (vt), 1 normals (vn) ignored")) << msg;
+  // faces reoriented to face outward (a closed tetrahedron, three faces inside out): corners follow
+  const char* tet =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+      "vt 0 0\nvt 1 0\nvt 0 1\nvt 0.3 0.3\nvt 0.1 0.2\nvt 0.4 0.1\n"
+      "f 1/1 2/2 3/3\nf 1/1 4/4 2/2\nf 1/5 3/6 4/4\nf 2/2 3/3 4/4\n";  // the last one outward
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("tet_uv.obj", tet), m, with_uv(), &report, &msg), SSP::OK) << msg;
+  EXPECT_EQ(report.reoriented_faces, 3u);
+  EXPECT_EQ(report.distinct_texture_coordinates, 6u);
+  expect_corner_uvs(m, {{{0, 0}, {0, 0}}, {{0, 1}, {1, 0}}, {{0, 2}, {0, 1}},
+                        {{1, 0}, {0, 0}}, {{1, 3}, {0.3, 0.3}}, {{1, 1}, {1, 0}},
+                        {{2, 0}, {0.1, 0.2}}, {{2, 2}, {0.4, 0.1}}, {{2, 3}, {0.3, 0.3}},
+                        {{3, 1}, {1, 0}}, {{3, 3}, {0.3, 0.3}}, {{3, 2}, {0, 1}}});
+  // repair: a repeated consecutive vertex is dropped with its vt
+  const char* rep = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 2/2 3/3\n";
+  SSP::Read_options repair = with_uv();
+  repair.repair = true;
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("rep_uv.obj", rep), m, repair, &report, &msg), SSP::OK) << msg;
+  expect_corner_uvs(m, {{{0, 0}, {0, 0}}, {{0, 1}, {1, 0}}, {{0, 2}, {0, 1}}});
+}
+
+TEST(Read_triangle_mesh, bad_texture_coordinates_are_refused_with_their_line)
+{
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n";
+  struct Case { const char* name; std::string body; const char* part; };
+  const std::vector<Case> cases = {
+      {"vt_range.obj", "f 1/1 2/2 3/3\nf 2/2 4/5 3/3\n", "line 9: face 1 refers to texture coordinate 5 (vt, 1-based), but the file has 3"},
+      {"vt_relative.obj", "f 1/1 2/2 3/-4\n", "line 8: face 0: the relative texture coordinate index -4"},
+      {"vt_syntax.obj", "f 1/1 2/x 3/3\n", "line 8: face 0: expected a texture coordinate index"},
+      {"vt_nan.obj", "vt nan 0\nf 1/1 2/2 3/4\n", "line 8: texture coordinate 4 (vt, 1-based) is not a finite number"},
+      {"vt_inf.obj", "vt 0 1e999\nf 1/1 2/2 3/4\n", "line 8: a texture coordinate (vt) needs numbers"},
+      {"vt_text.obj", "vt u v\nf 1/1 2/2 3/4\n", "line 8: a texture coordinate (vt) needs numbers"},
+  };
+  for(const Case& c : cases)
+  {
+    Mesh m;
+    std::string msg;
+    SSP::Read_report report;
+    const std::string path = write_temp(c.name, head + c.body);
+    EXPECT_EQ(SSP::read_triangle_mesh(path, m, with_uv(), &report, &msg), SSP::ERROR_CANNOT_READ_FILE) << c.name;
+    EXPECT_TRUE(contains(msg, c.part)) << c.name << ": " << msg;
+    EXPECT_EQ(num_faces(m), 0u);
+    // without the option the vt are ignored, as before
+    EXPECT_EQ(SSP::read_triangle_mesh(path, m, SSP::Read_options(), &report, &msg), SSP::OK) << c.name << ": " << msg;
+  }
+  // a face without vt: no map, and a note that says which face
+  Mesh m;
+  std::string msg;
+  SSP::Read_report report;
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("vt_missing.obj", head + "f 1/1 2/2 3/3\nf 2 4 3\n"), m, with_uv(),
+                                    &report, &msg), SSP::OK) << msg;
+  EXPECT_FALSE(report.has_corner_uv);
+  EXPECT_FALSE(report.texture_coordinates_on_every_face);
+  EXPECT_EQ(report.faces_without_texture_coordinates, 1u);
+  EXPECT_FALSE((m.property_map<halfedge_descriptor, Kernel::Point_2>("h:input_uv").second));
+  EXPECT_TRUE(contains(msg, "no corner UVs kept (h:input_uv): 1 face has no vt index at every corner, the first is face 1 (line 9)"))
+      << msg;
+  // OFF: nothing to keep, and said so
+  ASSERT_EQ(SSP::read_triangle_mesh(write_temp("tet_uv.off", kTetrahedron), m, with_uv(), &report, &msg), SSP::OK);
+  EXPECT_FALSE(report.has_corner_uv);
+  EXPECT_TRUE(contains(msg, "only OBJ files")) << msg;
+}

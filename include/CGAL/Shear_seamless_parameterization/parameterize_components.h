@@ -7,6 +7,7 @@
 
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -115,6 +116,15 @@ Error_code parameterize_each_component(SurfaceMesh& tm, CornerUVMap corner_uv,
     {
       auto sub_user = sub.template add_property_map<edge_descriptor, bool>("e:user_feature", false).first;
       for(const auto& hh : h2h) put(sub_user, edge(hh.second, sub), get(user.first, edge(hh.first, tm)));
+    }
+    // and so do the corner UVs of a map read with the mesh (Read_options::read_texture_coordinates)
+    typedef typename CGAL::Kernel_traits<typename SurfaceMesh::Point>::Kernel::Point_2 Input_uv;
+    const auto input_uv = tm.template property_map<halfedge_descriptor, Input_uv>("h:input_uv");
+    if(input_uv.second)
+    {
+      auto sub_input_uv = sub.template add_property_map<halfedge_descriptor, Input_uv>("h:input_uv", Input_uv(0, 0)).first;
+      for(const auto& hh : h2h)
+        if(!is_border(hh.first, tm)) put(sub_input_uv, hh.second, get(input_uv.first, hh.first));
     }
     Parameterization_options component_options = options;
     if(options.log)

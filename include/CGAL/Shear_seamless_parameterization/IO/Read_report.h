@@ -45,6 +45,18 @@ struct Read_options
   /// turn OBJ polylines (`l` records) whose consecutive vertices are mesh edges into user
   /// feature edges (edge property map `"e:user_feature"`)
   bool read_feature_polylines = true;
+  /// keep the texture coordinates of an OBJ file (`vt` records, faces `v/vt` or `v/vt/vn`) per
+  /// face corner, in the halfedge property map `"h:input_uv"` of the mesh (value type the
+  /// kernel's `Point_2`; `get(map, h)` is the UV of the corner at `target(h)` in `face(h)`), e.g.
+  /// to start from a map made elsewhere (`Map_from_corner_uv.h`). The corners follow the
+  /// triangulation of polygons, reoriented faces, the repairs of polygons and the cutting at
+  /// non-manifold vertices; the map is only made if every face has a `vt` index at every corner
+  /// (otherwise a note says why there is none) and is removed again if degenerate triangles
+  /// were repaired by edge flips and collapses (they change the corners). With this option a
+  /// `vt` index out of range, a malformed one or a `vt` that is not a finite number is an error
+  /// (`ERROR_CANNOT_READ_FILE`, naming the line). Off (the default), `vt` are counted and
+  /// ignored. Other formats have no texture coordinates (a note says so).
+  bool read_texture_coordinates = false;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationIO
@@ -77,6 +89,17 @@ struct Read_report
   std::size_t split_faces = 0;             ///< repair: faces pinched at a repeated vertex, split
   std::size_t duplicated_vertices = 0;     ///< repair: vertex copies made to cut non-manifold edges and vertices
   std::size_t degenerate_faces_removed = 0; ///< repair: degenerate triangles removed (collapses, flips)
+  std::size_t input_texture_coordinates = 0; ///< OBJ `vt` records in the file
+  /// faces of the file without a `vt` index at every corner (counted with
+  /// `Read_options::read_texture_coordinates` only)
+  std::size_t faces_without_texture_coordinates = 0;
+  /// with `Read_options::read_texture_coordinates`: every face of the file has a `vt` index at
+  /// every corner
+  bool texture_coordinates_on_every_face = false;
+  /// the mesh has the corner UV map `"h:input_uv"` (see `Read_options::read_texture_coordinates`)
+  bool has_corner_uv = false;
+  /// distinct `vt` indices used by the corners of the mesh (the UV vertices of the input map)
+  std::size_t distinct_texture_coordinates = 0;
   /// counts of the mesh (summed over its components; `genus` is the sum of their genera)
   Mesh_topology topology;
   /// one sentence per thing done or ignored ("12 quads triangulated (no vertex added)")

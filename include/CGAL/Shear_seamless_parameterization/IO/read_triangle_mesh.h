@@ -12,6 +12,7 @@
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/check_input.h>
 
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -151,11 +152,15 @@ inline std::string join_notes(const std::vector<std::string>& notes)
 ///   so that `write_obj_with_uv()` can write all input vertices in input order;
 /// - `"f:input_face"` (`std::size_t`): the input face each triangle comes from (a polygon
 ///   becomes several triangles; no vertex is added);
-/// - `"e:user_feature"` (`bool`): the edges of OBJ polylines (`l` records), always added.
+/// - `"e:user_feature"` (`bool`): the edges of OBJ polylines (`l` records), always added;
+/// - `"h:input_uv"` (the kernel's `Point_2`): with `Read_options::read_texture_coordinates`, the
+///   OBJ texture coordinate of every face corner (`get(map, h)`: the corner at `target(h)` in
+///   `face(h)`), if every face has them.
 ///
 /// OBJ: `v`, `f` (`v`, `v/vt`, `v/vt/vn`, `v//vn`, negative = relative indices) and `l` are
-/// read; `vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib` and unknown records are skipped (and
-/// counted in the notes). STL: identical points are welded.
+/// read, and `vt` with `Read_options::read_texture_coordinates`; `vn`, `o`, `g`, `s`,
+/// `usemtl`, `mtllib` and unknown records are skipped (and counted in the notes). STL:
+/// identical points are welded.
 /// On error `tm` is left empty.
 /// \tparam SurfaceMesh a `CGAL::Surface_mesh` with a Cartesian kernel over `double`
 /// \param filename the file to read
@@ -170,7 +175,9 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
                               Read_report* report, std::string* message = nullptr)
 {
   typedef typename SurfaceMesh::Point Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Point_2 Point_2;
   typedef boost::graph_traits<SurfaceMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename GT::edge_descriptor edge_descriptor;
@@ -205,6 +212,55 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
   r.input_faces = soup.polygons.size();
   r.input_polylines = soup.polylines.size();
   r.notes = soup.notes;
+  r.input_texture_coordinates = soup.texture_coordinates.size();
+  // texture coordinates: kept per corner if asked for and every face has them
+  bool keep_texture = false;
+  {
+    std::string texture_note;
+    if(options.read_texture_coordinates)
+    {
+      if(soup.format != "OBJ")
+        texture_note = "no texture coordinates kept (only OBJ files have them here)";
+      else
+      {
+        if(!soup.texture_error.empty())
+        {
+          detail = "'" + filename + "': " + soup.texture_error + " (Read_options::read_texture_coordinates is on)";
+          return fail(ERROR_CANNOT_READ_FILE);
+        }
+        std::size_t first_without = std::size_t(-1);
+        for(std::size_t f = 0; f < soup.polygon_texture.size(); ++f)
+          for(std::size_t t : soup.polygon_texture[f])
+            if(t == internal::Polygon_soup::no_texture)
+            {
+              if(r.faces_without_texture_coordinates++ == 0) first_without = f;
+              break;
+            }
+        r.texture_coordinates_on_every_face = r.faces_without_texture_coordinates == 0 && !soup.polygons.empty();
+        keep_texture = r.texture_coordinates_on_every_face;
+        if(!keep_texture && !soup.polygons.empty())
+          texture_note = "no corner UVs kept (h:input_uv): " +
+                         internal::count_of(r.faces_without_texture_coordinates, "face has", "faces have") +
+                         " no vt index at every corner, the first is face " + std::to_string(first_without) +
+                         (first_without < soup.polygon_lines.size() && soup.polygon_lines[first_without] != 0
+                              ? " (line " + std::to_string(soup.polygon_lines[first_without]) + ")" : std::string());
+      }
+    }
+    // what was read of vt, vn and vp but is not kept
+    const std::size_t vt = keep_texture ? 0 : soup.texture_coordinates.size();
+    std::vector<std::string> front;
+    if(vt + soup.normals + soup.parameter_vertices > 0)
+    {
+      std::ostringstream o;
+      if(vt > 0 || !keep_texture) o << vt << " texture coordinates (vt), ";
+      o << soup.normals << " normals (vn)";
+      if(soup.parameter_vertices > 0) o << ", " << soup.parameter_vertices << " parameter-space vertices (vp)";
+      o << " ignored";
+      front.push_back(o.str());
+    }
+    if(!texture_note.empty()) front.push_back(texture_note);
+    r.notes.insert(r.notes.begin(), front.begin(), front.end());
+  }
   if(soup.polygons.empty())
   {
     detail = "'" + filename + "' has " + internal::count_of(soup.points.size(), "vertex", "vertices") + " and no face";
@@ -231,6 +287,7 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
   std::iota(s.polygon_input.begin(), s.polygon_input.end(), std::size_t(0));
   s.reversed.assign(s.polygons.size(), 0);
   s.polygon_lines.swap(soup.polygon_lines);
+  if(keep_texture) s.polygon_texture.swap(soup.polygon_texture);
   {
     Error_code code = internal::clean_polygons(s, options.repair, r, detail);
     if(code == OK) code = internal::orient_and_check_manifold(s, options, r, detail);
@@ -273,6 +330,32 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
     auto input_face = tm.template add_property_map<face_descriptor, std::size_t>("f:input_face", std::size_t(-1)).first;
     i = 0;
     for(face_descriptor f : faces(tm)) put(input_face, f, s.triangle_input[i++]);
+    if(keep_texture)
+    {
+      // faces(tm) follow the triangles, vertices(tm) the points: each corner finds its vt
+      auto input_uv = tm.template add_property_map<halfedge_descriptor, Point_2>("h:input_uv", Point_2(0, 0)).first;
+      std::vector<char> used(soup.texture_coordinates.size(), 0);
+      i = 0;
+      for(face_descriptor f : faces(tm))
+      {
+        const auto& t = s.triangles[i];
+        const auto& tex = s.triangle_texture[i];
+        ++i;
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        {
+          const std::size_t v = std::size_t(target(h, tm));
+          const std::size_t k = v == t[0] ? 0 : (v == t[1] ? 1 : 2);
+          const std::array<double, 2>& uv = soup.texture_coordinates[tex[k]];
+          put(input_uv, h, Point_2(uv[0], uv[1]));
+          used[tex[k]] = 1;
+        }
+      }
+      r.has_corner_uv = true;
+      r.distinct_texture_coordinates = std::size_t(std::count(used.begin(), used.end(), char(1)));
+      r.notes.push_back(internal::count_of(soup.texture_coordinates.size(), "texture coordinate (vt)", "texture coordinates (vt)") +
+                        " kept per face corner in h:input_uv (" + std::to_string(r.distinct_texture_coordinates) +
+                        " used by the mesh)");
+    }
   }
   s.triangles.clear();
 
@@ -301,6 +384,13 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
       r.repaired += operations;
       r.notes.push_back("repair: " + internal::count_of(bad - remaining, "degenerate triangle", "degenerate triangles") +
                         " removed (" + std::to_string(operations) + " edge flips and collapses)");
+      if(operations > 0 && r.has_corner_uv)
+      {
+        auto input_uv = tm.template property_map<halfedge_descriptor, Point_2>("h:input_uv");
+        if(input_uv.second) tm.remove_property_map(input_uv.first);
+        r.has_corner_uv = false;
+        r.notes.push_back("the corner UVs (h:input_uv) were dropped: the repair of degenerate triangles changed the corners");
+      }
       if(remaining > 0)
       {
         detail = internal::count_of(remaining, "degenerate triangle", "degenerate triangles") + " could not be repaired";

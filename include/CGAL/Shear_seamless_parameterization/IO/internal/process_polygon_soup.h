@@ -52,9 +52,20 @@ struct Soup_state
   std::vector<std::size_t> polygon_input;         // input face of each polygon
   std::vector<char> reversed;                     // polygon reversed with respect to the input
   std::vector<std::size_t> polygon_lines;         // line of the input face in the file (0: unknown)
+  // texture coordinate index of each polygon corner, kept aligned with `polygons` through every
+  // step (empty: not tracked)
+  std::vector<std::vector<std::size_t>> polygon_texture;
   // after triangulation
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<std::size_t> triangle_input;
+  std::vector<std::array<std::size_t, 3>> triangle_texture;  // (if tracked) per triangle corner
+
+  bool has_texture() const { return !polygon_texture.empty(); }
+  void reverse_polygon(std::size_t p)
+  {
+    std::reverse(polygons[p].begin(), polygons[p].end());
+    if(has_texture()) std::reverse(polygon_texture[p].begin(), polygon_texture[p].end());
+  }
 };
 
 inline std::string face_name(const Soup_state& s, std::size_t input_face)
@@ -127,17 +138,20 @@ inline Error_code clean_polygons(Soup_state& s, bool repair, Read_report& report
   //    with fewer than three vertices removed (as CGAL's repair_polygon_soup() does)
   std::size_t simplified = 0, split = 0, removed = 0;
   {
-    std::vector<std::vector<std::size_t>> polygons;
+    // the corners are handled as positions in the input polygon, so that the texture
+    // coordinates of the corners follow
+    std::vector<std::vector<std::size_t>> polygons, textures;
     std::vector<std::size_t> input;
     std::vector<char> reversed;
     polygons.reserve(s.polygons.size());
     for(std::size_t p = 0; p < s.polygons.size(); ++p)
     {
-      std::vector<std::size_t> poly;
-      for(std::size_t v : s.polygons[p])
-        if(poly.empty() || poly.back() != v) poly.push_back(v);
-      while(poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
-      if(poly.size() != s.polygons[p].size()) ++simplified;
+      const std::vector<std::size_t>& in = s.polygons[p];
+      std::vector<std::size_t> poly;  // positions in `in`
+      for(std::size_t i = 0; i < in.size(); ++i)
+        if(poly.empty() || in[poly.back()] != in[i]) poly.push_back(i);
+      while(poly.size() > 1 && in[poly.front()] == in[poly.back()]) poly.pop_back();
+      if(poly.size() != in.size()) ++simplified;
       // split at repeated vertices: the loop between two occurrences becomes its own polygon
       std::vector<std::vector<std::size_t>> parts;
       std::vector<std::vector<std::size_t>> todo{poly};
@@ -149,7 +163,7 @@ inline Error_code clean_polygons(Soup_state& s, bool repair, Read_report& report
         bool found = false;
         for(std::size_t i = 0; i < q.size() && !found; ++i)
           for(std::size_t j = i + 1; j < q.size() && !found; ++j)
-            if(q[i] == q[j])
+            if(in[q[i]] == in[q[j]])
             {
               found = true;
               std::vector<std::size_t> a(q.begin() + std::ptrdiff_t(i), q.begin() + std::ptrdiff_t(j));
@@ -168,7 +182,14 @@ inline Error_code clean_polygons(Soup_state& s, bool repair, Read_report& report
       for(auto& q : parts)
         if(q.size() >= 3)
         {
-          polygons.push_back(std::move(q));
+          std::vector<std::size_t> vertices, texture;
+          for(std::size_t i : q)
+          {
+            vertices.push_back(in[i]);
+            if(s.has_texture()) texture.push_back(s.polygon_texture[p][i]);
+          }
+          polygons.push_back(std::move(vertices));
+          textures.push_back(std::move(texture));
           input.push_back(s.polygon_input[p]);
           reversed.push_back(s.reversed[p]);
           kept = true;
@@ -178,6 +199,7 @@ inline Error_code clean_polygons(Soup_state& s, bool repair, Read_report& report
     s.polygons.swap(polygons);
     s.polygon_input.swap(input);
     s.reversed.swap(reversed);
+    if(s.has_texture()) s.polygon_texture.swap(textures);
   }
   // 3. duplicate polygons (same vertices in the same cyclic order, either direction)
   std::size_t duplicates = 0;
@@ -213,11 +235,13 @@ inline Error_code clean_polygons(Soup_state& s, bool repair, Read_report& report
         if(!drop[p])
         {
           if(k != p) s.polygons[k] = std::move(s.polygons[p]);
+          if(k != p && s.has_texture()) s.polygon_texture[k] = std::move(s.polygon_texture[p]);
           s.polygon_input[k] = s.polygon_input[p];
           s.reversed[k] = s.reversed[p];
           ++k;
         }
       s.polygons.resize(k);
+      if(s.has_texture()) s.polygon_texture.resize(k);
       s.polygon_input.resize(k);
       s.reversed.resize(k);
     }
@@ -431,7 +455,13 @@ struct Orientation_visitor : public CGAL::Polygon_mesh_processing::Default_orien
 {
   std::vector<char>* reversed = nullptr;
   std::vector<std::pair<std::size_t, std::size_t>>* duplicated = nullptr;
-  void polygon_orientation_reversed(std::size_t p) { (*reversed)[p] ^= 1; }
+  std::vector<std::vector<std::size_t>>* texture = nullptr;  // reversed with the polygons (may be empty)
+  // orient_polygon_soup() calls this just before it reverses polygon p with std::reverse()
+  void polygon_orientation_reversed(std::size_t p)
+  {
+    (*reversed)[p] ^= 1;
+    if(texture != nullptr && p < texture->size()) std::reverse((*texture)[p].begin(), (*texture)[p].end());
+  }
   void duplicated_vertex(std::size_t v, std::size_t copy) { duplicated->push_back(std::make_pair(v, copy)); }
 };
 
@@ -512,6 +542,7 @@ inline Error_code orient_and_check_manifold(Soup_state& s, const Read_options& o
       std::vector<std::pair<std::size_t, std::size_t>> duplicated;
       visitor.reversed = &s.reversed;
       visitor.duplicated = &duplicated;
+      visitor.texture = &s.polygon_texture;
       const std::size_t nm_edges = e.non_manifold_edges;
       CGAL::Polygon_mesh_processing::orient_polygon_soup(s.points, s.polygons,
                                                          CGAL::parameters::visitor(visitor));
@@ -577,7 +608,7 @@ inline Error_code orient_and_check_manifold(Soup_state& s, const Read_options& o
         if(invert) flip[p] ^= 1;
         if(flip[p])
         {
-          std::reverse(s.polygons[p].begin(), s.polygons[p].end());
+          s.reverse_polygon(p);
           s.reversed[p] ^= 1;
         }
       }
@@ -831,7 +862,15 @@ inline Error_code triangulate_soup(Soup_state& s, const Read_options& options, R
   }
   s.triangles.clear();
   s.triangle_input.clear();
+  s.triangle_texture.clear();
   s.triangles.reserve(s.polygons.size());
+  // the texture coordinate of vertex v in polygon p (the vertices of a polygon are distinct here)
+  auto texture_of = [&](std::size_t p, std::size_t v) {
+    const auto& poly = s.polygons[p];
+    for(std::size_t i = 0; i < poly.size(); ++i)
+      if(poly[i] == v) return s.polygon_texture[p][i];
+    return std::size_t(-1);
+  };
   std::vector<std::array<std::size_t, 3>> tris;
   std::size_t fans = 0;
   for(std::size_t p = 0; p < s.polygons.size(); ++p)
@@ -841,6 +880,8 @@ inline Error_code triangulate_soup(Soup_state& s, const Read_options& options, R
     {
       s.triangles.push_back({poly[0], poly[1], poly[2]});
       s.triangle_input.push_back(s.polygon_input[p]);
+      if(s.has_texture())
+        s.triangle_texture.push_back({s.polygon_texture[p][0], s.polygon_texture[p][1], s.polygon_texture[p][2]});
       continue;
     }
     tris.clear();
@@ -849,6 +890,7 @@ inline Error_code triangulate_soup(Soup_state& s, const Read_options& options, R
     {
       s.triangles.push_back(t);
       s.triangle_input.push_back(s.polygon_input[p]);
+      if(s.has_texture()) s.triangle_texture.push_back({texture_of(p, t[0]), texture_of(p, t[1]), texture_of(p, t[2])});
       edges.insert(edge_key(t[0], t[2]));
       edges.insert(edge_key(t[0], t[1]));
       edges.insert(edge_key(t[1], t[2]));

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include <sys/stat.h>
 #include <sstream>
@@ -41,6 +42,17 @@ struct Polygon_soup
   std::vector<std::vector<std::size_t>> polylines;      // OBJ `l` records
   std::vector<std::size_t> polyline_lines;
   std::vector<std::string> notes;                       // what was read but not kept
+  // OBJ texture coordinates: the `vt` records (NaN where unreadable), their lines, and per
+  // polygon corner the 0-based vt index or `no_texture` (`polygon_texture` is empty for other
+  // formats). Problems with them are only errors when the caller keeps them: the first one is
+  // described in `texture_error` ("line 12: ...").
+  static constexpr std::size_t no_texture = std::size_t(-1);
+  std::vector<std::array<double, 2>> texture_coordinates;
+  std::vector<std::size_t> texture_lines;
+  std::vector<std::vector<std::size_t>> polygon_texture;
+  std::string texture_error;
+  std::size_t normals = 0;                              // OBJ `vn` records (ignored)
+  std::size_t parameter_vertices = 0;                   // OBJ `vp` records (ignored)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -495,7 +507,7 @@ inline bool read_obj_soup(const std::string& data, Polygon_soup& soup, std::stri
   const char* p = data.data();
   const char* const end = p + data.size();
   std::size_t line_number = 0;
-  std::size_t vt = 0, vn = 0, vp = 0, points = 0, ignored_groups = 0, unknown = 0, known = 0;
+  std::size_t vn = 0, vp = 0, points = 0, ignored_groups = 0, unknown = 0, known = 0;
   std::string first_unknown;
   std::string joined;
   auto resolve = [&](std::string_view token, std::size_t& index, std::string& why) {
@@ -520,6 +532,36 @@ inline bool read_obj_soup(const std::string& data, Polygon_soup& soup, std::stri
     }
     else
       index = std::size_t(i - 1);  // checked against the vertex count at the end (forward references)
+    return true;
+  };
+  // the texture coordinate index of a corner token (`v/vt`, `v/vt/vn`): no_texture if none
+  // (`v`, `v//vn`); a malformed one is remembered in soup.texture_error
+  auto resolve_texture = [&](std::string_view token, std::size_t& index, std::string& why) {
+    index = Polygon_soup::no_texture;
+    const std::size_t slash = token.find('/');
+    if(slash == std::string_view::npos) return true;
+    std::string_view t = token.substr(slash + 1);
+    t = t.substr(0, t.find('/'));
+    if(t.empty()) return true;
+    long long i;
+    if(!soup_parse_integer(t, i) || i == 0)
+    {
+      why = "expected a texture coordinate index (1-based, or negative: relative), found " + soup_quote(token);
+      return false;
+    }
+    const long long n = (long long)soup.texture_coordinates.size();
+    if(i < 0)
+    {
+      if(-i > n)
+      {
+        why = "the relative texture coordinate index " + std::to_string(i) +
+              " goes before the first texture coordinate (" + std::to_string(n) + " vt so far)";
+        return false;
+      }
+      index = std::size_t(n + i);
+    }
+    else
+      index = std::size_t(i - 1);  // checked against the vt count at the end
     return true;
   };
   std::vector<std::string_view> tokens;
@@ -602,6 +644,14 @@ inline bool read_obj_soup(const std::string& data, Polygon_soup& soup, std::stri
       ++known;
       std::vector<std::size_t> poly;
       if(!resolve_all("face", soup.polygons.size(), poly)) return false;
+      std::vector<std::size_t> texture(poly.size(), Polygon_soup::no_texture);
+      for(std::size_t k = 1; k < tokens.size(); ++k)
+      {
+        std::string why;
+        if(!resolve_texture(tokens[k], texture[k - 1], why) && soup.texture_error.empty())
+          soup.texture_error = where + ": face " + std::to_string(soup.polygons.size()) + ": " + why;
+      }
+      soup.polygon_texture.push_back(std::move(texture));
       soup.polygons.push_back(std::move(poly));
       soup.polygon_lines.push_back(first_line);
     }
@@ -613,7 +663,26 @@ inline bool read_obj_soup(const std::string& data, Polygon_soup& soup, std::stri
       soup.polylines.push_back(std::move(polyline));
       soup.polyline_lines.push_back(first_line);
     }
-    else if(key == "vt") ++vt, ++known;
+    else if(key == "vt")
+    {
+      ++known;
+      // u [v [w]]: v defaults to 0, w is ignored
+      std::array<double, 2> t{{std::numeric_limits<double>::quiet_NaN(), 0.}};
+      std::string why;
+      if(tokens.size() < 2) why = "a texture coordinate (vt) needs at least one number";
+      else if(!soup_parse_double(tokens[1], t[0]) || (tokens.size() > 2 && !soup_parse_double(tokens[2], t[1])))
+        why = "a texture coordinate (vt) needs numbers, found " + soup_quote(line.substr(line.find("vt") + 2));
+      else if(!std::isfinite(t[0]) || !std::isfinite(t[1]))
+        why = "texture coordinate " + std::to_string(soup.texture_coordinates.size() + 1) +
+              " (vt, 1-based) is not a finite number";
+      if(!why.empty())
+      {
+        t[0] = std::numeric_limits<double>::quiet_NaN();
+        if(soup.texture_error.empty()) soup.texture_error = where + ": " + why;
+      }
+      soup.texture_coordinates.push_back(t);
+      soup.texture_lines.push_back(first_line);
+    }
     else if(key == "vn") ++vn, ++known;
     else if(key == "vp") ++vp, ++known;
     else if(key == "p") ++points, ++known;
@@ -650,14 +719,18 @@ inline bool read_obj_soup(const std::string& data, Polygon_soup& soup, std::stri
                 std::to_string(soup.points.size()) + " vertices";
         return false;
       }
-  if(vt + vn + vp > 0)
-  {
-    std::ostringstream o;
-    o << vt << " texture coordinates (vt), " << vn << " normals (vn)";
-    if(vp > 0) o << ", " << vp << " parameter-space vertices (vp)";
-    o << " ignored";
-    soup.notes.push_back(o.str());
-  }
+  for(std::size_t f = 0; f < soup.polygon_texture.size() && soup.texture_error.empty(); ++f)
+    for(std::size_t t : soup.polygon_texture[f])
+      if(t != Polygon_soup::no_texture && t >= soup.texture_coordinates.size())
+      {
+        soup.texture_error = "line " + std::to_string(soup.polygon_lines[f]) + ": face " + std::to_string(f) +
+                             " refers to texture coordinate " + std::to_string(t + 1) + " (vt, 1-based), but the file has " +
+                             std::to_string(soup.texture_coordinates.size());
+        break;
+      }
+  // the note on vt, vn and vp is written by read_triangle_mesh(), which knows whether vt are kept
+  soup.normals = vn;
+  soup.parameter_vertices = vp;
   if(points > 0) soup.notes.push_back(std::to_string(points) + " point records (p) ignored");
   if(unknown > 0)
     soup.notes.push_back(std::to_string(unknown) + " unknown OBJ records ignored, the first at " + first_unknown);
