@@ -42,6 +42,5 @@
 #include <CGAL/Shear_seamless_parameterization/Shear_seamless_parameterizer_3.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 #include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
-#include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
 
 #endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_H
