@@ -28,7 +28,24 @@ namespace SSP = CGAL::Shear_seamless_parameterization;
 
 typedef SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy> Energy;
 
-template <class Solver>
+// writes one CSV row per iteration (with the phases' times) and keeps the times
+struct Csv_visitor : SSP::Newton_timing_visitor
+{
+  std::ostream& csv;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  explicit Csv_visitor(std::ostream& out) : csv(out) {}
+  bool iteration_done(const SSP::Newton_iteration& it, const SSP::Newton_iteration_times& times)
+  {
+    SSP::Newton_timing_visitor::iteration_done(it, times);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    csv << it.iteration << "," << std::setprecision(6) << t << "," << std::setprecision(12) << it.energy << ","
+        << std::setprecision(6) << it.gradient_norm << "," << it.step << "," << times.hessian_seconds << ","
+        << times.solve_seconds << "," << times.line_search_seconds << "\n";
+    return true;
+  }
+};
+
+template <class Solver, class ConcurrencyTag>
 static int run(const SSP::Seamless_problem<Mesh>& problem, Eigen::VectorXd y, int max_iterations, std::ostream& csv,
                const std::string& label)
 {
@@ -36,25 +53,26 @@ static int run(const SSP::Seamless_problem<Mesh>& problem, Eigen::VectorXd y, in
   o.max_iterations = max_iterations;
   o.energy_tolerance = 1e-9;
   SSP::Newton_optimizer<Energy, Solver> newton(o);
-  const Energy E({1.});
-  const auto t0 = std::chrono::steady_clock::now();
+  SSP::Seamless_objective<Mesh, Energy, ConcurrencyTag> objective(problem, Energy({1.}));
   csv << "iteration,seconds,energy,gradient_norm,step,hessian_seconds,solve_seconds,line_search_seconds\n";
-  csv << "0,0," << std::setprecision(12) << problem.energy(E, y) << ",,,,,\n";
-  auto callback = [&](const SSP::Newton_iteration& it) {
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    csv << it.iteration << "," << std::setprecision(6) << t << "," << std::setprecision(12) << it.energy << ","
-        << std::setprecision(6) << it.gradient_norm << "," << it.step << "," << it.hessian_seconds << ","
-        << it.solve_seconds << "," << it.line_search_seconds << "\n";
-    return true;
-  };
-  const SSP::Newton_report r = newton.minimize(problem, E, y, callback);
-  const SSP::Newton_iteration mean = r.mean_times();
+  csv << "0,0," << std::setprecision(12) << objective.energy(y) << ",,,,,\n";
+  Csv_visitor visitor(csv);
+  const SSP::Newton_report r = newton.minimize(objective, y, visitor);
+  const SSP::Newton_iteration_times mean = visitor.timings.mean();
   std::cerr << label << ": " << r.iterations << " iterations (" << r.stop_reason << "), E " << std::setprecision(8)
             << r.initial_energy << " -> " << r.final_energy << ", analysis " << std::setprecision(3)
-            << r.analysis_seconds << " s, per iteration: Hessian " << mean.hessian_seconds << " s, solve " << mean.solve_seconds
+            << visitor.timings.analysis_seconds << " s, per iteration: Hessian " << mean.hessian_seconds << " s, solve " << mean.solve_seconds
             << " s, line search " << mean.line_search_seconds << " s; total " << r.total_seconds << " s; flipped "
-            << problem.flipped_faces(problem.x(y)) << "\n";
+            << SSP::count_flipped_faces(problem, problem.x(y)) << "\n";
   return r.code == SSP::OK ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+template <class Solver>
+static int run(const SSP::Seamless_problem<Mesh>& problem, const Eigen::VectorXd& y, int max_iterations, std::ostream& csv,
+               const std::string& label, bool sequential)
+{
+  return sequential ? run<Solver, CGAL::Sequential_tag>(problem, y, max_iterations, csv, label)
+                    : run<Solver, CGAL::Parallel_if_available_tag>(problem, y, max_iterations, csv, label);
 }
 
 int main(int argc, char** argv)
@@ -87,7 +105,6 @@ int main(int argc, char** argv)
   ssp_benchmark::Disk_problem disk;
   std::string message;
   if(!disk.build(input, subdivide, message)) { std::cerr << "error: " << input << ": " << message << "\n"; return EXIT_FAILURE; }
-  disk.problem->set_parallel(!sequential);
   std::cerr << input << " (subdivided " << subdivide << "x): " << num_faces(disk.mesh) << " triangles, " << num_vertices(disk.mesh)
             << " vertices; Tutte map " << disk.tutte_seconds << " s\n";
   const SSP::Seamless_problem<Mesh>& problem = *disk.problem;
@@ -96,15 +113,15 @@ int main(int argc, char** argv)
   std::ofstream file;
   if(!csv_name.empty()) file.open(csv_name);
   std::ostream& csv = csv_name.empty() ? std::cout : file;
-  if(solver == "default") return run<SSP::Default_solver_traits>(problem, y, max_iterations, csv, solver);
-  if(solver == "ldlt") return run<SSP::Eigen_LDLT_solver_traits>(problem, y, max_iterations, csv, solver);
-  if(solver == "llt") return run<SSP::Eigen_LLT_solver_traits>(problem, y, max_iterations, csv, solver);
+  if(solver == "default") return run<SSP::Default_solver_traits>(problem, y, max_iterations, csv, solver, sequential);
+  if(solver == "ldlt") return run<SSP::Eigen_LDLT_solver_traits>(problem, y, max_iterations, csv, solver, sequential);
+  if(solver == "llt") return run<SSP::Eigen_LLT_solver_traits>(problem, y, max_iterations, csv, solver, sequential);
 #if defined(CGAL_SSP_USE_CHOLMOD)
-  if(solver == "cholmod") return run<SSP::Cholmod_solver_traits<>>(problem, y, max_iterations, csv, solver);
+  if(solver == "cholmod") return run<SSP::Cholmod_solver_traits<>>(problem, y, max_iterations, csv, solver, sequential);
   if(solver == "cholmod-metis")
-    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>>(problem, y, max_iterations, csv, solver);
+    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>>(problem, y, max_iterations, csv, solver, sequential);
   if(solver == "cholmod-amd")
-    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>>(problem, y, max_iterations, csv, solver);
+    return run<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>>(problem, y, max_iterations, csv, solver, sequential);
 #endif
   std::cerr << "error: unknown or unavailable solver '" << solver << "'\n";
   return EXIT_FAILURE;

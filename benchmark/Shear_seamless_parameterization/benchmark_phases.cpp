@@ -13,6 +13,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
 
 #include <benchmark/benchmark.h>
 
@@ -53,22 +54,40 @@ void set_counters(benchmark::State& state, const ssp_benchmark::Disk_problem& d)
   state.counters["unknowns"] = double(d.problem->dimension());
 }
 
-void BM_element_evaluation(benchmark::State& state)
+template <class ConcurrencyTag>
+void element_evaluation(benchmark::State& state)
 {
   auto& d = disk(int(state.range(0)));
-  d.problem->set_parallel(state.range(1) != 0);
-  for(auto _ : state) d.problem->evaluate_elements(energy, d.y);
-  d.problem->set_parallel(true);
+  SSP::Seamless_objective<ssp_benchmark::Mesh, Energy, ConcurrencyTag> objective(*d.problem, energy);
+  Eigen::VectorXd g;
+  SSP::Seamless_problem<ssp_benchmark::Mesh>::Matrix H;
+  for(auto _ : state) benchmark::DoNotOptimize(objective.evaluate(d.y, g, H));
   set_counters(state, d);
 }
 
+// evaluation (elements and assembly) of the objective, sequential (parallel = 0) or not
+void BM_element_evaluation(benchmark::State& state)
+{
+  if(state.range(1) != 0) element_evaluation<CGAL::Parallel_if_available_tag>(state);
+  else element_evaluation<CGAL::Sequential_tag>(state);
+}
+
+// the scatter alone (the element matrices' values do not change its cost)
 void BM_assembly(benchmark::State& state)
 {
   auto& d = disk(int(state.range(0)));
-  d.problem->evaluate_elements(energy, d.y);
+  SSP::Fixed_pattern_assembler<SSP::Seamless_space<ssp_benchmark::Mesh>> assembler(*d.problem);
+  const Eigen::Matrix<double, 6, 1> gx = Eigen::Matrix<double, 6, 1>::Ones();
+  const Eigen::Matrix<double, 6, 6> Hx = Eigen::Matrix<double, 6, 6>::Identity();
   Eigen::VectorXd g;
   SSP::Seamless_problem<ssp_benchmark::Mesh>::Matrix H;
-  for(auto _ : state) benchmark::DoNotOptimize(d.problem->assemble(g, H));
+  for(auto _ : state)
+  {
+    assembler.begin(g);
+    for(std::size_t i = 0; i < d.problem->face_count(); ++i) assembler.add_face(i, d.problem->wedges(i), gx, Hx, g);
+    assembler.finish(H, 1e-9);
+    benchmark::DoNotOptimize(H.valuePtr());
+  }
   set_counters(state, d);
 }
 
@@ -78,9 +97,10 @@ void BM_factorization(benchmark::State& state)
   auto& d = disk(int(state.range(0)));
   Eigen::VectorXd g;
   SSP::Seamless_problem<ssp_benchmark::Mesh>::Matrix H;
-  d.problem->evaluate(energy, d.y, g, H);
+  SSP::Seamless_objective<ssp_benchmark::Mesh, Energy> objective(*d.problem, energy);
+  objective.evaluate(d.y, g, H);
   Solver solver;
-  if(!solver.analyze_pattern(d.problem->pattern())) { state.SkipWithError("analysis failed"); return; }
+  if(!solver.analyze_pattern(objective.pattern())) { state.SkipWithError("analysis failed"); return; }
   for(auto _ : state)
     if(!solver.factorize(H)) { state.SkipWithError("factorization failed"); return; }
   set_counters(state, d);
@@ -92,16 +112,17 @@ void BM_line_search(benchmark::State& state)
   auto& d = disk(int(state.range(0)));
   Eigen::VectorXd g, p;
   SSP::Seamless_problem<ssp_benchmark::Mesh>::Matrix H;
-  d.problem->evaluate(energy, d.y, g, H);
+  SSP::Seamless_objective<ssp_benchmark::Mesh, Energy> objective(*d.problem, energy);
+  objective.evaluate(d.y, g, H);
   SSP::Default_solver_traits solver;
-  solver.analyze_pattern(d.problem->pattern());
+  solver.analyze_pattern(objective.pattern());
   solver.factorize(H);
   solver.solve(-g, p);
   const Eigen::VectorXd x = d.problem->x(d.y), dx = d.problem->x(p);
   for(auto _ : state)
   {
-    const double t = d.problem->max_injective_step(x, dx, std::numeric_limits<double>::infinity());
-    benchmark::DoNotOptimize(d.problem->energy(energy, d.y + (std::min)(1., 0.9 * t) * p));
+    const double t = SSP::max_injective_step(*d.problem, x, dx, std::numeric_limits<double>::infinity());
+    benchmark::DoNotOptimize(objective.energy(d.y + (std::min)(1., 0.9 * t) * p));
   }
   set_counters(state, d);
 }

@@ -247,7 +247,7 @@ int main(int argc, char** argv)
       r.seam_residual = rep.seam_residual;
       r.iterations = rep.newton.iterations;
       r.stop = rep.newton.stop_reason;
-      const SSP::Newton_iteration mean = rep.newton.mean_times();
+      const SSP::Newton_iteration_times mean = rep.newton_timings.mean();
       r.hessian = mean.hessian_seconds;
       r.solve = mean.solve_seconds;
       r.line_search = mean.line_search_seconds;

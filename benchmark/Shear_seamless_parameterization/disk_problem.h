@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/Layout_check.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
@@ -82,7 +83,7 @@ struct Disk_problem
         y[Eigen::Index(2 * t.first)] = (wedge_uv[w].x() - wedge_uv[pinned].x()) / t.second.real();
         y[Eigen::Index(2 * t.first + 1)] = (wedge_uv[w].y() - wedge_uv[pinned].y()) / t.second.real();
       }
-    if(problem->flipped_faces(problem->x(y)) != 0) { message = "the Tutte map has flipped faces"; return false; }
+    if(SSP::count_flipped_faces(*problem, problem->x(y)) != 0) { message = "the Tutte map has flipped faces"; return false; }
     return true;
   }
 };

@@ -143,7 +143,7 @@ static std::string json_number(double v)
 
 static std::string json_of(const SSP::Parameterization_report& r)
 {
-  const SSP::Newton_iteration mean = r.newton.mean_times();
+  const SSP::Newton_iteration_times mean = r.newton_timings.mean();
   std::ostringstream o;
   o << "\"status\": " << json_string(r.code == SSP::OK ? "ok" : "error") << ", \"error_code\": " << int(r.code)
     << ", \"message\": " << json_string(r.message) << ", \"faces\": " << r.topology.faces
@@ -288,8 +288,7 @@ struct Program
       options.progress = [](const SSP::Newton_iteration& it) {
         std::ostringstream o;
         o << "  it " << std::setw(3) << it.iteration << "  E " << std::setprecision(10) << it.energy << "  |g| "
-          << std::setprecision(3) << it.gradient_norm << "  step " << it.step << "  hess " << it.hessian_seconds
-          << " s  solve " << it.solve_seconds << " s  ls " << it.line_search_seconds << " s";
+          << std::setprecision(3) << it.gradient_norm << "  step " << it.step;
         std::cerr << o.str() << std::endl;
         return true;
       };
@@ -341,7 +340,7 @@ struct Program
     std::cout << "| configuration | theta | tau | k | xi | it | Hess s/it | solve s/it | total s | flipped |\n"
                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     auto row = [](const std::string& label, const SSP::Parameterization_report& q) {
-      const SSP::Newton_iteration mean = q.newton.mean_times();
+      const SSP::Newton_iteration_times mean = q.newton_timings.mean();
       std::cout << std::fixed << "| " << label << " | " << std::setprecision(2) << q.distortion.theta_stats.mean
                 << " | " << std::setprecision(3) << q.distortion.tau_stats.mean << " | " << q.distortion.k_stats.mean
                 << " | " << q.distortion.xi_stats.mean << " | " << q.newton.iterations << " | " << mean.hessian_seconds << " | "

@@ -129,7 +129,7 @@ TYPED_TEST(Face_energy_test, projected_hessian_is_psd_and_exact_where_psd)
     const Matrix2d J = random_jacobian(rng);
     const SSP::Face_data data = random_frame(rng);
     const Matrix4d H = energy.hessian(J, data);
-    const Matrix4d P = energy.projected_hessian(J, data);
+    const Matrix4d P = energy.clamped_hessian(J, data);
     const double min_exact = Eigen::SelfAdjointEigenSolver<Matrix4d>(H).eigenvalues().minCoeff();
     const double min_projected = Eigen::SelfAdjointEigenSolver<Matrix4d>(P).eigenvalues().minCoeff();
     EXPECT_GE(min_projected, -1e-10 * (1 + H.norm()));
@@ -293,7 +293,7 @@ TEST(Smoothness_energy, derivatives_match_finite_differences_and_projection_is_p
     finite_differences<8>(eval, x, g_fd, H_fd);
     EXPECT_LE(relative_error(g, g_fd), 1e-6);
     EXPECT_LE(relative_error(H, H_fd), 1e-6);
-    const Matrix8d P = energy.projected_hessian(p, h);
+    const Matrix8d P = energy.clamped_hessian(p, h);
     EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix8d>(P).eigenvalues().minCoeff(), -1e-10 * (1 + H.norm()));
     if(Eigen::SelfAdjointEigenSolver<Matrix8d>(H).eigenvalues().minCoeff() >= 0) { EXPECT_EQ((P - H).norm(), 0.); }
   }

@@ -62,7 +62,7 @@ TEST(Initial_layout, cube_layout_is_exactly_the_frames)
   EXPECT_EQ(r.stats.flipped_after_poisson, 0u);
   const Eigen::VectorXd x = r.problem->x(r.y);
   for(std::size_t i = 0; i < r.problem->face_count(); ++i)
-    EXPECT_LT((r.problem->jacobian(i, x) - r.problem->data(i).frame).norm(), 1e-9);
+    EXPECT_LT((r.problem->jacobian(i, x) - r.problem->frame(i)).norm(), 1e-9);
   const SSP::Layout_check c = SSP::check_layout(m, *r.problem, x, r.cone);
   EXPECT_EQ(c.flipped_faces, 0u);
   EXPECT_EQ(c.angle_sum_failures, 0u);
@@ -133,13 +133,13 @@ TEST(Newton_optimizer, energy_decreases_and_maps_stay_injective)
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
   const Energy E({10., 1.});
   SSP::Newton_optimizer<Energy> newton;
-  double previous = r.problem->energy(E, r.y);
+  double previous = SSP::Seamless_objective<Mesh, Energy>(*r.problem, E).energy(r.y);
   bool monotone = true, injective = true;
   Eigen::VectorXd y = r.y;
   const SSP::Newton_report rep = newton.minimize(*r.problem, E, y, [&](const SSP::Newton_iteration& it) {
     monotone = monotone && it.energy <= previous;
     previous = it.energy;
-    injective = injective && r.problem->flipped_faces(r.problem->x(y)) == 0;
+    injective = injective && SSP::count_flipped_faces(*r.problem, r.problem->x(y)) == 0;
     return true;
   });
   EXPECT_EQ(rep.code, SSP::OK);
@@ -257,21 +257,22 @@ TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_mat
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Smoothness_energy> Energy;
   // the Poisson layout of the cube is J = A on every face: the transported Jacobians agree
   // across every edge, seams included (this checks R_kappa and the seam rotations R_m)
-  EXPECT_LT(pb.energy(Energy({0., 1.}), r.y), 1e-20);
+  EXPECT_LT(SSP::Seamless_objective<Mesh, Energy>(pb, Energy({0., 1.})).energy(r.y), 1e-20);
   // assembled gradient in y against central differences, at a perturbed point
   const Energy E({10., 1.});
   Eigen::VectorXd y = r.y;
   for(Eigen::Index i = 0; i < y.size(); ++i) y[i] += 0.01 * std::sin(1.7 * double(i));
   Eigen::VectorXd g;
   SSP::Seamless_problem<Mesh>::Matrix H;
-  pb.evaluate(E, y, g, H, 0.);
+  SSP::Seamless_objective<Mesh, Energy> objective(pb, E);
+  objective.evaluate(y, g, H, SSP::Eigenvalue_filter::Clamp, 0.);
   double worst = 0.;
   for(Eigen::Index i = 0; i < y.size(); i += 3)
   {
     Eigen::VectorXd a = y, b = y;
     a[i] += 1e-6;
     b[i] -= 1e-6;
-    worst = (std::max)(worst, std::abs((pb.energy(E, a) - pb.energy(E, b)) / 2e-6 - g[i]));
+    worst = (std::max)(worst, std::abs((objective.energy(a) - objective.energy(b)) / 2e-6 - g[i]));
   }
   EXPECT_LT(worst, 1e-6 * (1. + g.norm()));
   // and Newton drives the smoothness back to zero from there
@@ -360,11 +361,10 @@ TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)
   const Energy E({10., 1.});
   Eigen::VectorXd g1, g2;
   SSP::Seamless_problem<Mesh>::Matrix H1, H2;
-  r.problem->set_parallel(true);
-  const double e1 = r.problem->evaluate(E, r.y, g1, H1);
-  r.problem->set_parallel(false);
-  const double e2 = r.problem->evaluate(E, r.y, g2, H2);
-  r.problem->set_parallel(true);
+  SSP::Seamless_objective<Mesh, Energy, CGAL::Parallel_if_available_tag> parallel(*r.problem, E);
+  SSP::Seamless_objective<Mesh, Energy, CGAL::Sequential_tag> sequential(*r.problem, E);
+  const double e1 = parallel.evaluate(r.y, g1, H1);
+  const double e2 = sequential.evaluate(r.y, g2, H2);
   EXPECT_EQ(e1, e2);
   EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
   EXPECT_EQ(Eigen::MatrixXd(H1 - H2).cwiseAbs().maxCoeff(), 0.);
@@ -372,10 +372,10 @@ TEST(Seamless_problem, parallel_and_sequential_assembly_are_bit_identical)
   SSP::Seamless_problem<Mesh> hinged(m, r.space, true);
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Smoothness_energy> Smooth;
   const Smooth S({10., 1.});
-  hinged.set_parallel(true);
-  const double s1 = hinged.evaluate(S, r.y, g1, H1);
-  hinged.set_parallel(false);
-  const double s2 = hinged.evaluate(S, r.y, g2, H2);
+  SSP::Seamless_objective<Mesh, Smooth, CGAL::Parallel_if_available_tag> hinged_parallel(hinged, S);
+  SSP::Seamless_objective<Mesh, Smooth, CGAL::Sequential_tag> hinged_sequential(hinged, S);
+  const double s1 = hinged_parallel.evaluate(r.y, g1, H1);
+  const double s2 = hinged_sequential.evaluate(r.y, g2, H2);
   EXPECT_GT(hinged.hinge_count(), 0u);
   EXPECT_EQ(s1, s2);
   EXPECT_EQ((g1 - g2).cwiseAbs().maxCoeff(), 0.);
@@ -389,7 +389,7 @@ TEST(Initial_layout, local_untangling_moves_only_nearby_unknowns_and_removes_the
   ssp_test::make_torus(m, 6., 1., 60, 12);
   Layout_run r(m);
   ASSERT_EQ(r.code, SSP::OK);
-  ASSERT_EQ(r.problem->flipped_faces(r.problem->x(r.y)), 0u);
+  ASSERT_EQ(SSP::count_flipped_faces(*r.problem, r.problem->x(r.y)), 0u);
   // the 2 angle-sum failures this test used to find came from that pair (see
   // lone_cone_pair_on_a_torus_gives_an_injective_layout); the untangling must not add any
   const std::size_t base_failures = SSP::check_layout(m, *r.problem, r.problem->x(r.y), r.cone).angle_sum_failures;
@@ -426,7 +426,7 @@ TEST(Initial_layout, local_untangling_moves_only_nearby_unknowns_and_removes_the
   const std::size_t j = r.space.terms(w[corner])[0].first;
   y.segment<2>(Eigen::Index(2 * j)) += 1.1 * (mid - p);
   const Eigen::VectorXd x = r.problem->x(y);
-  const std::size_t flipped = r.problem->flipped_faces(x);
+  const std::size_t flipped = SSP::count_flipped_faces(*r.problem, x);
   ASSERT_GT(flipped, 0u);
   const std::vector<Eigen::Index> active = SSP::internal::unknowns_near_flipped_faces(*r.problem, x, 4);
   ASSERT_FALSE(active.empty());
@@ -567,7 +567,7 @@ TEST(Parameterize, seamless_start_is_in_the_units_of_the_mesh)
     SSP::Parameterization_report r;
     ASSERT_EQ(SSP::compute_seamless_start(m, o, space, y, r, nullptr), SSP::OK) << s;
     const SSP::Seamless_problem<Mesh> problem(m, space);
-    EXPECT_EQ(problem.flipped_faces(problem.x(y)), 0u) << s;
+    EXPECT_EQ(SSP::count_flipped_faces(problem, problem.x(y)), 0u) << s;
     const auto cone = m.property_map<Vertex, int>("v:cone_index").first;
     EXPECT_EQ(SSP::optimize_and_measure(m, problem, cone, o, y, x, r), SSP::OK) << s;
     reports.push_back(r);

@@ -99,7 +99,7 @@ inline bool solve_connection_constraints(const std::vector<Connection_constraint
 /// handles or several boundary loops). The frame angle is then integrated over a spanning tree
 /// of the dual graph: the field is parallel for the corrected connection, so its residual angle
 /// across an edge is `x_e`. The rounding that defines the matchings needs `|x_e| < pi/4`: edges
-/// above `0.9 pi/4` get a larger weight and the solve is repeated (at most 20 times).
+/// above `0.97 pi/4` are clamped there and the others solved again, until none is above.
 ///
 /// Boundary (with `options.align_to_boundary`, the default): each face with a boundary edge is
 /// aligned with it (with the longest one if several, as in `compute_cross_field()`), and the
@@ -217,10 +217,16 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
     for(char c : aligned) n_aligned += c;
   }
 
+  // the largest correction per edge: the rounding that defines the matchings needs |x_e| < pi/4
+  const double limit = 0.97 * M_PI / 4.;
+
   // one-ring rows: the walk of compute_matchings_and_cones() (clockwise, crossing next(h))
   std::vector<internal::Connection_constraint> rows;
   std::vector<std::size_t> ring_edges(nv, 0);
   double frac_sum = 0.;
+  std::vector<std::pair<std::size_t, double>> ears;  // boundary vertices of one face, their fractional index
+  std::vector<std::size_t> row_of(nv, std::size_t(-1));
+  std::vector<char> balanced(nv, 0);
   int index_sum = 0;
   bool has_border = false;
   for(std::size_t vi = 0; vi < nv; ++vi)
@@ -290,6 +296,7 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
             << int(std::round(r)) << ", not " << I << ".";
           return fail(ERROR_INVALID_CONES, s.str());
         }
+        ears.emplace_back(vi, frac);
         continue;  // (its index may be 2 at a needle-like corner: it is what the geometry gives)
       }
       if(I >= 2)
@@ -302,15 +309,29 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
       row.rhs = defect - quarter * (I + frac);
     }
     // a field turning by less than pi/4 across each edge of the one ring
-    if(!(std::abs(row.rhs) < 0.98 * M_PI / 4. * double(row.coef.size())))
+    if(!(std::abs(row.rhs) < limit * double(row.coef.size())))
     {
       std::ostringstream s;
       s << "The index " << I << " of " << vname(vi) << " cannot be realized with its " << row.coef.size()
         << " edges: the field would turn by more than pi/4 across one of them.";
       return fail(ERROR_INVALID_CONES, s.str());
     }
+    row_of[vi] = rows.size();
     rows.push_back(row);
   }
+  // Without alignment, the fractional index of a vertex whose only face has two boundary edges
+  // is balanced by a neighbour (an aligned field does it by itself: see above).
+  if(!options.align_to_boundary)
+    for(const auto& ear : ears)
+      for(auto h : CGAL::halfedges_around_target(idx.vertex_list[ear.first], tm))
+      {
+        const std::size_t ui = idx.v(source(h, tm));
+        if(row_of[ui] == std::size_t(-1) || balanced[ui]) continue;
+        balanced[ui] = 1;
+        rows[row_of[ui]].rhs += quarter * ear.second;
+        frac_sum -= ear.second;
+        break;
+      }
   const long chi = long(nv) - long(ne) + long(nf);
   const long expected_sum = 4 * chi - long(std::lround(frac_sum));
   if(index_sum != expected_sum)
@@ -486,19 +507,49 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
       rows.push_back(l.row);
     }
   }
-  const double limit = 0.9 * M_PI / 4.;
-  for(int it = 0; it <= 20; ++it)
+  // |x_e| <= limit: the edges above it are clamped there and the others solved again (an
+  // active set that only grows)
+  std::vector<double> clamp(ne, 0.);
+  std::vector<char> clamped(ne, 0);
+  std::size_t n_clamped = 0;
+  for(int it = 0;; ++it)
   {
     if(it > 0 || !loops.empty())
-      if(!internal::solve_connection_constraints(rows, winv, x, residual))
+    {
+      std::vector<internal::Connection_constraint> free_rows;
+      free_rows.reserve(rows.size());
+      for(const auto& row : rows)
+      {
+        internal::Connection_constraint r;
+        r.rhs = row.rhs;
+        for(const auto& c : row.coef)
+          if(clamped[c.first]) r.rhs -= c.second * clamp[c.first];
+          else r.coef.push_back(c);
+        if(!r.coef.empty()) free_rows.push_back(r);
+        else if(std::abs(r.rhs) > 1e-9) { n_clamped = ne; break; }  // infeasible
+      }
+      if(n_clamped == ne) break;
+      if(!internal::solve_connection_constraints(free_rows, winv, x, residual))
         return fail(ERROR_SOLVER_FAILED, "The sparse solve failed.");
-    double worst = 0.;
-    for(double xe : x) worst = (std::max)(worst, std::abs(xe));
-    if(worst < limit) break;
+      if(!(residual < 1e-8)) return fail(ERROR_SOLVER_FAILED, "The constraints of the connection could not be solved accurately.");
+      for(std::size_t ei = 0; ei < ne; ++ei) if(clamped[ei]) x[ei] = clamp[ei];
+    }
+    std::size_t above = 0;
     for(std::size_t ei = 0; ei < ne; ++ei)
-      if(std::abs(x[ei]) > 0.8 * limit) winv[ei] /= 4.;
+      if(!clamped[ei] && std::abs(x[ei]) > limit)
+      {
+        clamped[ei] = 1;
+        clamp[ei] = std::copysign(limit, x[ei]);
+        ++above;
+      }
+    if(above == 0) break;
+    n_clamped += above;
+    if(it >= 200) { n_clamped = ne; break; }
   }
-  if(!(residual < 1e-8)) return fail(ERROR_SOLVER_FAILED, "The constraints of the connection could not be solved accurately.");
+  if(n_clamped == ne)
+    return fail(ERROR_INVALID_CONES, "The cones cannot be realized on this mesh: the field would have to turn by more "
+                                     "than pi/4 across some edge (cones too strong for the valence of their vertices, "
+                                     "or too close to each other).");
 
   // integrate over the dual tree: a_g = a_f + t + x
   std::vector<double> a(nf, 0.);

@@ -8,12 +8,10 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Untangling_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Layout_check.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
-#include <CGAL/Shear_seamless_parameterization/internal/power_of_two.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <chrono>
@@ -77,10 +75,12 @@ inline std::string flipped_faces_phrase(std::size_t n)
 }
 
 // ||J - A||^2 (eq. 5): the quadratic energy of the field-aligned Poisson layout.
-struct Frame_least_squares_energy
+struct Frame_least_squares_energy : Face_energy_base<Frame_least_squares_energy>
 {
-  double evaluate_face(const Eigen::Matrix2d& J, const Face_data& d, Eigen::Matrix<double, 4, 1>* g,
-                       Eigen::Matrix4d* H) const
+  static constexpr Element_kind kind = Element_kind::Face;
+  static constexpr bool is_scale_invariant = false;
+  double evaluate(const Eigen::Matrix2d& J, const Face_data& d, Eigen::Matrix<double, 4, 1>* g,
+                  Eigen::Matrix4d* H) const
   {
     const Eigen::Matrix2d R = J - d.frame;
     if(g != nullptr) *g = 2. * vec(R);
@@ -142,7 +142,7 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
     for(std::size_t i = 0; i < problem.face_count(); ++i) m = (std::min)(m, problem.jacobian(i, xx).determinant());
     return m;
   };
-  std::size_t flipped = problem.flipped_faces(x);
+  std::size_t flipped = count_flipped_faces(problem, x);
   double d_min = min_det(x);
   double mu = 0.1;
   double eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-8;
@@ -151,22 +151,27 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
   nopt.max_iterations = options.newton_steps_per_round;
   nopt.gradient_tolerance = 1e-12;
   nopt.energy_tolerance = 0.;
-  Newton_optimizer<Weighted_sum<Untangling_energy>, SolverTraits> newton(nopt);
+  typedef Weighted_sum<Untangling_energy> Energy;
+  Newton_optimizer<Energy, SolverTraits> newton(nopt);
+  // one objective for all rounds (its pattern, and the solver's analysis, are reused); each
+  // round sets its epsilon
+  Seamless_objective<TriangleMesh, Energy> objective(problem, Energy({1.}, Untangling_energy(eps, options.lambda)));
+  // stop as soon as no face is flipped: the barrier optimization takes over from there
+  Newton_timing_visitor visitor([&](const Newton_iteration&) {
+    ++st.untangling_newton_iterations;
+    return count_flipped_faces(problem, problem.x(y)) > 0;
+  });
   double e_prev = -1.;
   for(int round = 1; round <= max_rounds && flipped > 0; ++round)
   {
     const auto t0 = std::chrono::steady_clock::now();
-    const Weighted_sum<Untangling_energy> E({1.}, Untangling_energy(eps, options.lambda));
-    // stop as soon as no face is flipped: the barrier optimization takes over from there
-    const Newton_report r = newton.minimize(problem, E, y, [&](const Newton_iteration&) {
-      ++st.untangling_newton_iterations;
-      return problem.flipped_faces(problem.x(y)) > 0;
-    }, active);
+    objective.set_energy(Energy({1.}, Untangling_energy(eps, options.lambda)));
+    const Newton_report r = newton.minimize(objective, y, visitor, active);
     if(r.code != OK) return std::size_t(-1);
     ++st.untangling_rounds;
     if(active != nullptr) ++st.local_untangling_rounds;
     x = problem.x(y);
-    flipped = problem.flipped_faces(x);
+    flipped = count_flipped_faces(problem, x);
     d_min = min_det(x);
     // epsilon update of Garanzha et al.: chi(d_min, eps_new) = mu = (1 - sigma) chi(d_min, eps)
     const double sigma = (e_prev > 0.) ? (std::max)(1. - r.final_energy / e_prev, 0.1) : 0.1;
@@ -219,7 +224,7 @@ bool flipped_faces_are_movable(const Seamless_problem<TriangleMesh>& problem, co
 /// The result satisfies the seam constraints exactly (it is `T y`).
 /// \return `OK`, `ERROR_SOLVER_FAILED`, or `ERROR_FLIPPED_FACES` if untangling did not finish
 template <class TriangleMesh, class SolverTraits = Default_solver_traits>
-Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y,
+Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y,
                                   const Initial_layout_options& options = Initial_layout_options(),
                                   Initial_layout_statistics* statistics = nullptr)
 {
@@ -233,6 +238,8 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
   // which untangling alone (a local method) does not: see the closing note of the issue.
   Eigen::VectorXd x;
   {
+    // the Poisson objective, whose face weight factors are the stiffness
+    Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy> poisson(problem, internal::Frame_least_squares_energy());
     SolverTraits solver;
     bool analyzed = false;
     Eigen::VectorXd best_y;
@@ -242,12 +249,12 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
       const auto t_round = Clock::now();
       Eigen::VectorXd zero = Eigen::VectorXd::Zero(Eigen::Index(problem.dimension())), g, p;
       typename Seamless_problem<TriangleMesh>::Matrix H;
-      problem.evaluate(internal::Frame_least_squares_energy(), zero, g, H, 0.);
+      poisson.evaluate(zero, g, H, Eigenvalue_filter::Clamp, 0.);
       if(!analyzed && !solver.analyze_pattern(H)) return ERROR_SOLVER_FAILED;
       analyzed = true;
       if(!solver.factorize(H) || !solver.solve(-g, p)) return ERROR_SOLVER_FAILED;
       x = problem.x(p);
-      const std::size_t flipped = problem.flipped_faces(x);
+      const std::size_t flipped = count_flipped_faces(problem, x);
       if(round == 0) st.flipped_after_poisson = flipped;
       if(options.log)
         options.log((round == 0 ? std::string("Poisson solve: ") : "stiffening round " + std::to_string(round) + ": ") +
@@ -265,9 +272,7 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
         if(!active.empty() && active.size() * 10 < std::size_t(problem.dimension()) &&
            internal::flipped_faces_are_movable(problem, x, active))
         {
-          std::vector<double> stiffness(problem.face_count());
-          for(std::size_t i = 0; i < problem.face_count(); ++i) stiffness[i] = problem.stiffness(i);
-          problem.reset_stiffness();
+          // (the untangling objective has its own weights: no stiffness)
           Eigen::VectorXd y_local = p;
           const std::size_t left = internal::untangle<SolverTraits>(problem, y_local, options, st, &active,
                                                                     options.max_local_untangling_rounds);
@@ -277,7 +282,6 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
             best_y = y_local;
             break;
           }
-          for(std::size_t i = 0; i < problem.face_count(); ++i) problem.set_stiffness(i, stiffness[i]);
         }
       }
       if(round == options.stiffening_rounds) break;
@@ -286,15 +290,14 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
       for(std::size_t i = 0; i < problem.face_count(); ++i)
       {
         const Eigen::Matrix2d J = problem.jacobian(i, x);
-        const double misfit = (J - problem.data(i).frame).squaredNorm();
+        const double misfit = (J - problem.frame(i)).squaredNorm();
         const double factor = (J.determinant() > 0.) ? 1. + (std::min)(misfit, 1.) : 2.;
-        problem.set_stiffness(i, problem.stiffness(i) * factor);
+        poisson.set_face_weight_factor(i, poisson.face_weight_factor(i) * factor);
       }
     }
     y = best_y;
     x = problem.x(y);
     st.flipped_after_stiffening = best_flipped;
-    problem.reset_stiffness();
   }
   st.poisson_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -312,57 +315,6 @@ Error_code compute_initial_layout(Seamless_problem<TriangleMesh>& problem, Eigen
   st.seam_residual = problem.space().seam_residual(x);
   if(statistics != nullptr) *statistics = st;
   return flipped == 0 ? OK : ERROR_FLIPPED_FACES;
-}
-
-/// \ingroup PkgShearSeamlessParameterizationLayout
-/// What `check_layout()` found.
-struct Layout_check
-{
-  std::size_t flipped_faces = 0;         ///< UV triangles not strictly counterclockwise (exact predicate)
-  std::size_t angle_sum_failures = 0;    ///< interior vertices whose UV angle sum is not 2 pi (1 - index/4)
-  double max_angle_sum_error = 0.;       ///< largest deviation of an interior vertex's angle sum, radians
-};
-
-/// \ingroup PkgShearSeamlessParameterizationLayout
-/// checks a layout: every UV triangle counterclockwise by the exact orientation predicate of
-/// `CGAL::Epick`, and at every interior vertex the sum of its UV corner angles equal to
-/// `2 pi (1 - index/4)` (up to `1e-6`). `det J > 0` alone misses vertices whose faces wrap
-/// around them more than once.
-/// \tparam VertexIndexMap a `ReadablePropertyMap` from vertices to `int` (cone indices)
-template <class TriangleMesh, class VertexIndexMap>
-Layout_check check_layout(const TriangleMesh& tm, const Seamless_problem<TriangleMesh>& problem,
-                          const Eigen::VectorXd& x, VertexIndexMap cone_index)
-{
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-  Layout_check c;
-  const auto& space = problem.space();
-  auto uv = [&](std::size_t w) { return Epick::Point_2(x[Eigen::Index(2 * w)], x[Eigen::Index(2 * w + 1)]); };
-  for(std::size_t i = 0; i < problem.face_count(); ++i)
-  {
-    const auto& w = problem.wedges(i);
-    if(CGAL::orientation(uv(w[0]), uv(w[1]), uv(w[2])) != CGAL::LEFT_TURN) ++c.flipped_faces;
-  }
-  for(auto v : vertices(tm))
-  {
-    if(is_border(v, tm)) continue;
-    double sum = 0.;
-    for(auto h : CGAL::halfedges_around_target(v, tm))
-    {
-      // corner at v = target(h) in face(h); its neighbours in the face
-      const Epick::Point_2 p = uv(space.wedge(h)), a = uv(space.wedge(prev(h, tm))), b = uv(space.wedge(next(h, tm)));
-      double ux = b.x() - p.x(), uy = b.y() - p.y(), vx = a.x() - p.x(), vy = a.y() - p.y();
-      // in units of a power of two of the corner's size (exact): the products below neither
-      // overflow nor underflow at any scale of the UVs, and the angle does not change
-      const double s = internal::power_of_two_above((std::max)({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}));
-      if(s > 0.) { ux /= s; uy /= s; vx /= s; vy /= s; }
-      sum += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);  // signed angle from (next) to (prev)
-    }
-    const double expected = 2. * M_PI * (1. - get(cone_index, v) / 4.);
-    const double err = std::abs(sum - expected);
-    c.max_angle_sum_error = (std::max)(c.max_angle_sum_error, err);
-    if(err > 1e-6) ++c.angle_sum_failures;
-  }
-  return c;
 }
 
 } // namespace Shear_seamless_parameterization

@@ -6,14 +6,18 @@
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_NEWTON_OPTIMIZER_H
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Line_search.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
-#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_visitor.h>
+#include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
+#include <CGAL/Shear_seamless_parameterization/internal/psd_projection.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -22,15 +26,17 @@ namespace Shear_seamless_parameterization {
 namespace internal {
 
 // A principal block of the (lower-triangular) Hessian: the rows and columns of the active
-// unknowns, with its own LDLT; the Newton direction is zero outside the block.
+// unknowns, factorized by its own instance of the solver traits; the Newton direction is zero
+// outside the block. The block's pattern is analyzed at the first solve after `init()`.
+template <class SolverTraits>
 class Active_block
 {
 public:
   typedef Eigen::SparseMatrix<double> Matrix;
 
-  void init(const std::vector<Eigen::Index>& active, const Matrix& pattern)
+  void init(const std::vector<Eigen::Index>& active, Eigen::Index dimension)
   {
-    m_local.assign(std::size_t(pattern.rows()), -1);
+    m_local.assign(std::size_t(dimension), -1);
     m_active = active;
     // ascending, so the block of the lower triangle is the lower triangle of the block
     std::sort(m_active.begin(), m_active.end());
@@ -53,11 +59,13 @@ public:
     }
     Matrix A(n, n);
     A.setFromTriplets(t.begin(), t.end());
-    if(!m_analyzed) { m_solver.analyzePattern(A); m_analyzed = true; }
-    m_solver.factorize(A);
-    if(m_solver.info() != Eigen::Success || !(m_solver.vectorD().array() > 0.).all()) return false;
-    const Eigen::VectorXd q = m_solver.solve(b);
-    if(!q.allFinite()) return false;
+    if(!m_analyzed)
+    {
+      if(!m_solver.analyze_pattern(A)) return false;
+      m_analyzed = true;
+    }
+    Eigen::VectorXd q;
+    if(!m_solver.factorize(A) || !m_solver.solve(b, q)) return false;
     p.setZero(H.rows());
     for(Eigen::Index k = 0; k < n; ++k) p[m_active[std::size_t(k)]] = q[k];
     return true;
@@ -65,8 +73,41 @@ public:
 
 private:
   std::vector<Eigen::Index> m_local, m_active;
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_solver;
+  SolverTraits m_solver;
   bool m_analyzed = false;
+};
+
+// A copy of a sparsity pattern, to tell whether a new one is the same (then its symbolic
+// analysis is reused) by comparing it entry by entry, not by address.
+class Pattern_signature
+{
+public:
+  bool empty() const { return m_rows < 0; }
+  void clear() { m_rows = -1; m_outer.clear(); m_inner.clear(); }
+  void set(const Eigen::SparseMatrix<double>& A)
+  {
+    m_rows = A.rows();
+    m_outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
+    m_inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  }
+  bool same(const Eigen::SparseMatrix<double>& A) const
+  {
+    return A.isCompressed() && m_rows == A.rows() && Eigen::Index(m_outer.size()) == A.outerSize() + 1 &&
+           std::equal(m_outer.begin(), m_outer.end(), A.outerIndexPtr()) &&
+           Eigen::Index(m_inner.size()) == A.nonZeros() && std::equal(m_inner.begin(), m_inner.end(), A.innerIndexPtr());
+  }
+
+private:
+  Eigen::Index m_rows = -1;
+  std::vector<int> m_outer, m_inner;
+};
+
+// a visitor that forwards to a callback (the Callback overloads of minimize())
+struct Callback_visitor : Newton_visitor
+{
+  const std::function<bool(const Newton_iteration&)>& callback;
+  explicit Callback_visitor(const std::function<bool(const Newton_iteration&)>& f) : callback(f) {}
+  bool iteration_done(const Newton_iteration& it, const Newton_iteration_times&) { return !callback || callback(it); }
 };
 
 } // namespace internal
@@ -111,9 +152,6 @@ struct Newton_iteration
   double gradient_norm = 0.;    ///< gradient norm before the step
   double step = 0.;             ///< accepted step length (1 = full Newton step)
   double max_step = 0.;         ///< injective bound of the step (infinity without the foldover-free search)
-  double hessian_seconds = 0.;  ///< element evaluation and assembly
-  double solve_seconds = 0.;    ///< numeric factorization and solve
-  double line_search_seconds = 0.;  ///< line search
   /// the Newton decrement `-g^T p = g^T H^-1 g` of the step's direction `p` (with the
   /// projected, regularized Hessian `H`): twice the decrease the quadratic model predicts
   /// for the full step
@@ -137,7 +175,7 @@ enum class Newton_stop
   Energy_change,     ///< the energy decreased by at most `energy_tolerance |E|`
   Step_size,         ///< the UVs changed by at most `step_tolerance |x|`
   Iteration_limit,   ///< `max_iterations` iterations done (also when it is 0)
-  Callback,          ///< the callback returned false
+  Callback,          ///< the visitor (or callback) asked to stop
   Line_search,       ///< no step of the line search decreased the energy enough
   Solver_failed,     ///< the symbolic analysis or a factorization failed
   Infinite_start     ///< the start has infinite energy (a flipped face, for barrier energies)
@@ -151,42 +189,30 @@ struct Newton_report
   int iterations = 0;                 ///< iterations done
   double initial_energy = 0.;         ///< energy at the start
   double final_energy = 0.;           ///< energy at the end
-  double analysis_seconds = 0.;       ///< symbolic analysis of the Hessian pattern (once)
-  double total_seconds = 0.;          ///< total time
+  double total_seconds = 0.;          ///< total time (the phases' times go to the visitor)
   std::vector<Newton_iteration> history;  ///< one entry per iteration
   Newton_stop stop = Newton_stop::None;   ///< which criterion stopped it
   const char* stop_reason = "";       ///< why it stopped, a phrase naming the criterion of `stop`
-
-  /// the mean over the iterations of `history` of the Hessian, solve and line search times
-  /// (`hessian_seconds`, `solve_seconds`, `line_search_seconds`); zeros without iterations
-  Newton_iteration mean_times() const
-  {
-    Newton_iteration m;
-    for(const Newton_iteration& it : history)
-    {
-      m.hessian_seconds += it.hessian_seconds;
-      m.solve_seconds += it.solve_seconds;
-      m.line_search_seconds += it.line_search_seconds;
-    }
-    const double n = double((std::max<std::size_t>)(history.size(), 1));
-    m.hessian_seconds /= n;
-    m.solve_seconds /= n;
-    m.line_search_seconds /= n;
-    return m;
-  }
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
-/// Projected Newton (Teran et al. 2005) over the unknowns `y` of a `Seamless_problem`, with the
-/// foldover-free line search of Smith and Schaefer 2015 and Armijo backtracking.
+/// Projected Newton (Teran et al. 2005) over the unknowns of any model of `NewtonProblem`
+/// (`Seamless_objective`: an energy over a `Seamless_problem`), with the foldover-free line
+/// search of Smith and Schaefer 2015 and Armijo backtracking.
 ///
-/// Per iteration: per-face gradients and PSD-projected J-space Hessians from the energy policy,
-/// pulled back to the face's UVs and scattered into the fixed pattern of the Hessian in `y`;
-/// one numeric factorization (the symbolic analysis is done once); the Newton direction; the
-/// largest step before some face's `det J` reaches zero; backtracking until the energy
-/// decreases enough. Starting from a locally injective map, every iterate is locally injective.
-/// \tparam Energy a model of `SeamlessEnergy` with face terms (e.g. a `Weighted_sum`)
-/// \tparam SolverTraits a model of `NewtonSolverTraits`
+/// Per iteration: the problem's gradient and PSD-projected Hessian in its fixed pattern (for a
+/// `Seamless_objective`: element gradients and J-space Hessians from the energy, pulled back
+/// and scattered); one numeric factorization by the solver traits (the symbolic analysis is
+/// done by `analyze()`, explicitly or at the first `minimize()`, and reused as long as the
+/// pattern is the same, compared entry by entry); the Newton direction; the largest step before
+/// some face's `det J` reaches zero (`NewtonProblem::max_step()`); backtracking until the
+/// energy decreases enough. Starting from a locally injective map, every iterate is locally
+/// injective. Progress, the phases' times and cancellation go through a `NewtonVisitor`.
+/// \tparam Energy a model of `SeamlessEnergy`, a `Weighted_sum` of such models, or a user's
+///         energy: what the `Seamless_problem` overloads of `minimize()` bind to the problem
+///         (with `Seamless_objective`); the generic overload takes any `NewtonProblem`
+/// \tparam SolverTraits a model of `NewtonSolverTraits`, used for every factorization
+///         (the local untangling's blocks included)
 template <class Energy, class SolverTraits = Default_solver_traits>
 class Newton_optimizer
 {
@@ -209,47 +235,88 @@ public:
   /// sets the diagnostic hook
   void set_direction_observer(const Direction_observer& f) { m_direction_observer = f; }
 
-  /// minimizes `E` over `y`, starting from `y` (which must have finite energy, i.e. be
-  /// locally injective for barrier energies), and writes the result into `y`
-  ///
-  /// With `active` not null, only the listed entries of `y` move (a block of the Newton
-  /// system: the Hessian's rows and columns of `active`, factorized by a simplicial LDLT of
-  /// its own); the others stay fixed. Used to untangle a few faces without factorizing the
-  /// whole system.
+  /// does the symbolic analysis of `pattern` (the lower triangle of the Hessian) with the
+  /// solver traits, for the `minimize()` calls that follow on problems of this pattern;
+  /// returns false if it failed
+  bool analyze(const Eigen::SparseMatrix<double>& pattern)
+  {
+    m_pattern.clear();
+    if(!m_solver.analyze_pattern(pattern)) return false;
+    m_pattern.set(pattern);
+    return true;
+  }
+  /// returns whether an analysis of `pattern` (the same pattern, entry by entry) is held
+  bool is_analyzed(const Eigen::SparseMatrix<double>& pattern) const { return !m_pattern.empty() && m_pattern.same(pattern); }
+  /// drops the analysis: the next `minimize()` redoes it
+  void forget_analysis() { m_pattern.clear(); }
+
+  /// minimizes `E` over the unknowns `y` of `problem` (bound by a `Seamless_objective`),
+  /// starting from `y` (which must have finite energy, i.e. be locally injective for barrier
+  /// energies), and writes the result into `y`; `callback` (may be empty) is called after
+  /// every iteration, return false to stop. See the generic overload for `active`.
   template <class TriangleMesh>
   Newton_report minimize(const Seamless_problem<TriangleMesh>& problem, const Energy& E, Eigen::VectorXd& y,
                          const Callback& callback = Callback(), const std::vector<Eigen::Index>* active = nullptr)
+  {
+    internal::Callback_visitor visitor(callback);
+    return minimize(problem, E, y, visitor, active);
+  }
+
+  /// same with a `NewtonVisitor`
+  template <class TriangleMesh, class Visitor,
+            class = std::enable_if_t<!std::is_convertible<Visitor&, const Callback&>::value>>
+  Newton_report minimize(const Seamless_problem<TriangleMesh>& problem, const Energy& E, Eigen::VectorXd& y,
+                         Visitor& visitor, const std::vector<Eigen::Index>* active = nullptr)
+  {
+    Seamless_objective<TriangleMesh, Energy> objective(problem, E);
+    return minimize(objective, y, visitor, active);
+  }
+
+  /// minimizes the energy of `problem`, a model of `NewtonProblem`, over its unknowns `y`,
+  /// starting from `y` (finite energy), and writes the result into `y`. The visitor is told
+  /// of the analysis, of every iteration (it may stop the run) and of the end.
+  ///
+  /// With `active` not null, only the listed entries of `y` move (a block of the Newton
+  /// system: the Hessian's rows and columns of `active`, factorized by an instance of the
+  /// solver traits of its own); the others stay fixed. Used to untangle a few faces without
+  /// factorizing the whole system.
+  template <class NewtonProblem, class Visitor = Newton_visitor>
+  Newton_report minimize(NewtonProblem& problem, Eigen::VectorXd& y, Visitor&& visitor = Visitor(),
+                         const std::vector<Eigen::Index>* active = nullptr)
   {
     typedef std::chrono::steady_clock Clock;
     auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     const auto t_start = Clock::now();
     Newton_report report;
+    auto finish = [&]() {
+      report.total_seconds = seconds(t_start);
+      visitor.finished(report);
+      return report;
+    };
     Eigen::VectorXd g;
-    typename Seamless_problem<TriangleMesh>::Matrix H;
-    // symbolic analysis once per pattern: repeated minimize() calls on one problem (the
-    // untangling rounds) reuse it (METIS analysis costs about one factorization)
-    internal::Active_block block;
-    if(active != nullptr) block.init(*active, problem.pattern());
-    if(active == nullptr && (m_analyzed_pattern != &problem.pattern() || m_analyzed_nonzeros != problem.pattern().nonZeros()))
+    typename NewtonProblem::Matrix H;
+    internal::Active_block<SolverTraits> block;
+    if(active != nullptr) block.init(*active, Eigen::Index(problem.dimension()));
+    // the symbolic analysis, unless one of the same pattern is held (the untangling rounds
+    // reuse it: METIS analysis costs about one factorization)
+    if(active == nullptr && !is_analyzed(problem.pattern()))
     {
       const auto t0 = Clock::now();
-      if(!m_solver.analyze_pattern(problem.pattern()))
+      if(!analyze(problem.pattern()))
       {
         report.code = ERROR_SOLVER_FAILED;
         set_stop(report, Newton_stop::Solver_failed, "the symbolic analysis of the Hessian failed");
-        return report;
+        return finish();
       }
-      report.analysis_seconds = seconds(t0);
-      m_analyzed_pattern = &problem.pattern();
-      m_analyzed_nonzeros = problem.pattern().nonZeros();
+      visitor.analysis_done(seconds(t0));
     }
-    double e = problem.energy(E, y);
+    double e = problem.energy(y);
     report.initial_energy = report.final_energy = e;
     if(!(e < std::numeric_limits<double>::infinity()))
     {
       report.code = ERROR_FLIPPED_FACES;
       set_stop(report, Newton_stop::Infinite_start, "the start has infinite energy");
-      return report;
+      return finish();
     }
     if(m_options.max_iterations <= 0)
       set_stop(report, Newton_stop::Iteration_limit, "iteration limit (max_iterations = 0)");
@@ -260,25 +327,26 @@ public:
     for(int it = 1; it <= m_options.max_iterations; ++it)
     {
       Newton_iteration rec;
+      Newton_iteration_times times;
       rec.iteration = it;
       auto t0 = Clock::now();
       rec.absolute_projection = absolute;
-      const internal::Psd_filter filter = absolute ? internal::Psd_filter::Absolute : internal::Psd_filter::Clamp;
+      const Eigenvalue_filter filter = absolute ? Eigenvalue_filter::Absolute : Eigenvalue_filter::Clamp;
       Eigen::VectorXd p;
       auto solve = [&]() { return active != nullptr ? block.solve(H, g, p) : (m_solver.factorize(H) && m_solver.solve(-g, p)); };
       bool ok = false;
       double exact_solve_seconds = 0.;
       if(try_exact)
       {
-        problem.evaluate(E, y, g, H, m_options.regularization, internal::Psd_filter::None);
+        problem.evaluate(y, g, H, Eigenvalue_filter::None, m_options.regularization);
         const auto t1 = Clock::now();
         // the factorizations of this package's solver traits fail on indefinite matrices
         ok = solve() && g.dot(p) < 0.;
         exact_solve_seconds = seconds(t1);
         rec.exact_hessian = ok;
       }
-      if(!ok) problem.evaluate(E, y, g, H, m_options.regularization, filter);
-      rec.hessian_seconds = seconds(t0) - exact_solve_seconds;
+      if(!ok) problem.evaluate(y, g, H, filter, m_options.regularization);
+      times.hessian_seconds = seconds(t0) - exact_solve_seconds;
       rec.gradient_norm = g.norm();
       if(g0 < 0.) g0 = rec.gradient_norm;
       // relative to the first gradient: |g| scales like 1/length, an absolute floor would stop
@@ -292,10 +360,10 @@ public:
       if(!ok) ok = solve();
       for(double reg = 1e-6; !ok && reg < 1.; reg *= 100.)  // rare: numerically indefinite
       {
-        problem.evaluate(E, y, g, H, reg, filter);
+        problem.evaluate(y, g, H, filter, reg);
         ok = solve();
       }
-      rec.solve_seconds = seconds(t0) + exact_solve_seconds;
+      times.solve_seconds = seconds(t0) + exact_solve_seconds;
       if(!ok)
       {
         report.code = ERROR_SOLVER_FAILED;
@@ -304,34 +372,23 @@ public:
       }
       if(m_direction_observer) m_direction_observer(y, g, p);
       t0 = Clock::now();
-      const Eigen::VectorXd x = problem.x(y), dx = problem.x(p);
       double t = 1.;
       rec.max_step = std::numeric_limits<double>::infinity();
       if(m_options.foldover_free)
       {
-        rec.max_step = problem.max_injective_step(x, dx, std::numeric_limits<double>::infinity());
+        rec.max_step = problem.max_step(y, p, std::numeric_limits<double>::infinity());
         t = (std::min)(1., m_options.injective_step_fraction * rec.max_step);
       }
       const double slope = g.dot(p);
       rec.newton_decrement = -slope;
-      double e_new = e;
-      bool accepted = false;
-      for(int k = 0; k < m_options.max_backtracks; ++k, t *= 0.5)
-      {
-        e_new = problem.energy(E, y + t * p);
-        if(e_new <= e + m_options.armijo * t * slope) { accepted = true; break; }
-      }
-      if(accepted && t == 1. && m_options.max_step_growth > 1.)
-        for(double t2 = 2.; t2 <= m_options.max_step_growth &&
-                            (!m_options.foldover_free || t2 <= m_options.injective_step_fraction * rec.max_step); t2 *= 2.)
-        {
-          const double e2 = problem.energy(E, y + t2 * p);
-          if(!(e2 < e_new)) break;
-          e_new = e2;
-          t = t2;
-        }
-      rec.line_search_seconds = seconds(t0);
-      if(!accepted) { set_stop(report, Newton_stop::Line_search, "line search found no decrease"); break; }
+      const Line_search_result ls = backtracking_line_search(
+          problem, y, p, e, slope, t, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
+          m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity());
+      times.line_search_seconds = seconds(t0);
+      if(!ls.accepted) { set_stop(report, Newton_stop::Line_search, "line search found no decrease"); break; }
+      t = ls.step;
+      const double e_new = ls.energy;
+      const double y_norm = problem.change_norm(y), step_norm = problem.change_norm(p);
       y += t * p;
       rec.step = t;
       rec.energy = e_new;
@@ -346,21 +403,20 @@ public:
       const double decrease = e - e_new;
       e = e_new;
       report.final_energy = e;
-      if(callback && !callback(rec)) { set_stop(report, Newton_stop::Callback, "callback"); break; }
+      if(!visitor.iteration_done(rec, times)) { set_stop(report, Newton_stop::Callback, "stopped by the visitor"); break; }
       if(decrease <= m_options.energy_tolerance * std::abs(e))
       {
         set_stop(report, Newton_stop::Energy_change, "relative energy change (decrease <= energy_tolerance |E|)");
         break;
       }
-      if(t * dx.norm() <= m_options.step_tolerance * x.norm())
+      if(t * step_norm <= m_options.step_tolerance * y_norm)
       {
         set_stop(report, Newton_stop::Step_size, "relative UV change (|dx| <= step_tolerance |x|)");
         break;
       }
       if(it == m_options.max_iterations) set_stop(report, Newton_stop::Iteration_limit, "iteration limit");
     }
-    report.total_seconds = seconds(t_start);
-    return report;
+    return finish();
   }
 
 private:
@@ -373,8 +429,7 @@ private:
   Newton_options m_options;
   Direction_observer m_direction_observer;
   SolverTraits m_solver;
-  const void* m_analyzed_pattern = nullptr;
-  Eigen::Index m_analyzed_nonzeros = -1;
+  internal::Pattern_signature m_pattern;
 };
 
 } // namespace Shear_seamless_parameterization

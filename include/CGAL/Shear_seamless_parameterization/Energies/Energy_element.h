@@ -55,6 +55,31 @@ inline Eigen::Matrix2d quarter_turn_rotation(int quarter_turns)
   return R;
 }
 
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// What the problem knows of a face when an energy makes its per-face data
+/// (`element_data(const Face_context&)`, an optional member of `SeamlessEnergy`).
+struct Face_context
+{
+  std::size_t index = 0;  ///< the face's index (its position in `Seamless_space::faces_in_order()`)
+  /// the target frame of the face (the combed cross field), in the face's local basis: a rotation
+  Eigen::Matrix2d frame = Eigen::Matrix2d::Identity();
+  double area = 0.;       ///< the face's area
+  /// the face's rest shape: the 2x2 matrix `P` whose columns are the edges from its first
+  /// corner in the local basis (`J = Q P^-1`, see `Triangle_jacobian`)
+  Eigen::Matrix2d rest_edges = Eigen::Matrix2d::Identity();
+};
+
+/// \ingroup PkgShearSeamlessParameterizationEnergies
+/// What the problem knows of a hinge (interior edge) when an energy makes its per-hinge data.
+struct Hinge_context
+{
+  std::size_t index = 0;   ///< the hinge's index
+  std::size_t face1 = 0;   ///< index of the first face (`face(halfedge(e))`)
+  std::size_t face2 = 0;   ///< index of the second face
+  /// the connection and the matching across the edge (paper, Appendix C)
+  Hinge_data geometry;
+};
+
 namespace internal {
 
 // Shared plumbing of the energy policies: value() and projected_hessian() from evaluate().
@@ -89,10 +114,21 @@ public:
     return H;
   }
 
-  Hessian projected_hessian(const Input& x, const Data& data = Data()) const
+  // the exact Hessian with its negative eigenvalues clamped to 0 (a convenience, not the
+  // concept's optional `projected_hessian()`, which the assembler would call instead)
+  Hessian clamped_hessian(const Input& x, const Data& data = Data()) const
   {
     return project_to_psd<N>(hessian(x, data));
   }
+
+  // the data of the built-in energies: the face's target frame, the hinge's connection
+  Face_data element_data(const Face_context& c) const
+  {
+    Face_data d;
+    d.frame = c.frame;
+    return d;
+  }
+  Hinge_data element_data(const Hinge_context& c) const { return c.geometry; }
 
 protected:
   static double infinite(Gradient* g, Hessian* H)

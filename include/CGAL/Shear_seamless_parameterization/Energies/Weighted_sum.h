@@ -10,10 +10,42 @@
 #include <array>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 namespace CGAL {
 namespace Shear_seamless_parameterization {
+
+namespace internal {
+
+// the slot of a term in a sum's per-element data: the term's data on its own element kind,
+// nothing on the other
+struct No_element_data {};
+template <Element_kind K, class E>
+using element_data_of = std::conditional_t<E::kind == K, typename E::Element_data, No_element_data>;
+
+template <class E, class Context, class = void>
+struct has_element_data_maker : std::false_type {};
+template <class E, class Context>
+struct has_element_data_maker<E, Context, std::void_t<decltype(std::declval<const E&>().element_data(std::declval<const Context&>()))>>
+  : std::true_type {};
+
+// the data an energy makes for an element: its `element_data(context)` if it has one (the
+// optional member of SeamlessEnergy), a default-constructed `Element_data` otherwise
+template <class E, class Context>
+typename E::Element_data make_element_data(const E& e, const Context& c)
+{
+  if constexpr(has_element_data_maker<E, Context>::value)
+    return e.element_data(c);
+  else
+  {
+    (void)e;
+    (void)c;
+    return typename E::Element_data();
+  }
+}
+
+} // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationEnergies
 /// A weighted combination of energy policies, e.g. `10 * shear + iso` as
@@ -45,6 +77,11 @@ public:
   using Hinge_gradient = Eigen::Matrix<double, 8, 1>;
   /// Hessian of the hinge terms
   using Hinge_hessian = Eigen::Matrix<double, 8, 8>;
+  /// the per-face data of the face terms (each term's `Element_data`, in term order; an empty
+  /// slot for hinge terms), made by `element_data(const Face_context&)`
+  using Face_element_data = std::tuple<internal::element_data_of<Element_kind::Face, Energies>...>;
+  /// the per-hinge data of the hinge terms, made by `element_data(const Hinge_context&)`
+  using Hinge_element_data = std::tuple<internal::element_data_of<Element_kind::Hinge, Energies>...>;
 
   /// creates the sum with the given weights (one per term) and default-constructed energies
   explicit Weighted_sum(const std::array<double, size>& weights)
@@ -67,9 +104,21 @@ public:
   template <std::size_t I>
   const auto& term() const { return std::get<I>(m_energies); }
 
+  /// returns the face terms' data for a face: each face term's `element_data(context)` (or
+  /// its default `Element_data` if it has no such member)
+  Face_element_data element_data(const Face_context& context) const
+  {
+    return make_data<Element_kind::Face, Face_element_data>(context, std::index_sequence_for<Energies...>());
+  }
+  /// returns the hinge terms' data for a hinge
+  Hinge_element_data element_data(const Hinge_context& context) const
+  {
+    return make_data<Element_kind::Hinge, Hinge_element_data>(context, std::index_sequence_for<Energies...>());
+  }
+
   /// returns the weighted sum of the face terms at `J`, adding their weighted gradients and
   /// (exact) Hessians into the outputs where the pointers are not null (they are set, not accumulated).
-  double evaluate_face(const Eigen::Matrix2d& J, const Face_data& data,
+  double evaluate_face(const Eigen::Matrix2d& J, const Face_element_data& data,
                        Face_gradient* gradient, Face_hessian* hessian) const
   {
     return evaluate_kind<Element_kind::Face>(J, data, gradient, hessian,
@@ -77,11 +126,29 @@ public:
   }
 
   /// same for the hinge terms
-  double evaluate_hinge(const Jacobian_pair& x, const Hinge_data& data,
+  double evaluate_hinge(const Jacobian_pair& x, const Hinge_element_data& data,
                         Hinge_gradient* gradient, Hinge_hessian* hessian) const
   {
     return evaluate_kind<Element_kind::Hinge>(x, data, gradient, hessian,
                                               std::index_sequence_for<Energies...>());
+  }
+
+  /// `evaluate_face()` with the data of the built-in energies (the face's frame) for every
+  /// term whose data is a `Face_data` (the others get their default data)
+  template <class D = Face_element_data, class = std::enable_if_t<!std::is_same<D, Face_data>::value>>
+  double evaluate_face(const Eigen::Matrix2d& J, const Face_data& data, Face_gradient* gradient, Face_hessian* hessian) const
+  {
+    Face_context c;
+    c.frame = data.frame;
+    return evaluate_face(J, element_data(c), gradient, hessian);
+  }
+  /// `evaluate_hinge()` with the data of the built-in energies for every term whose data is a `Hinge_data`
+  template <class D = Hinge_element_data, class = std::enable_if_t<!std::is_same<D, Hinge_data>::value>>
+  double evaluate_hinge(const Jacobian_pair& x, const Hinge_data& data, Hinge_gradient* gradient, Hinge_hessian* hessian) const
+  {
+    Hinge_context c;
+    c.geometry = data;
+    return evaluate_hinge(x, element_data(c), gradient, hessian);
   }
 
   /// returns the PSD projection of the face terms' Hessian at `J`
@@ -103,6 +170,21 @@ public:
   }
 
 private:
+  template <Element_kind K, class Data, class Context, std::size_t... I>
+  Data make_data(const Context& c, std::index_sequence<I...>) const
+  {
+    return Data(make_slot<K, I>(c)...);
+  }
+  template <Element_kind K, std::size_t I, class Context>
+  auto make_slot(const Context& c) const
+  {
+    using E = std::tuple_element_t<I, std::tuple<Energies...>>;
+    if constexpr(E::kind == K)
+      return internal::make_element_data(std::get<I>(m_energies), c);
+    else
+      return internal::No_element_data();
+  }
+
   template <Element_kind K, class Input, class Data, class G, class H, std::size_t... I>
   double evaluate_kind(const Input& x, const Data& data, G* gradient, H* hessian,
                        std::index_sequence<I...>) const
@@ -124,7 +206,7 @@ private:
       if(w == 0.) return;
       G g;
       H h;
-      const double e = std::get<I>(m_energies).evaluate(x, data, gradient ? &g : nullptr,
+      const double e = std::get<I>(m_energies).evaluate(x, std::get<I>(data), gradient ? &g : nullptr,
                                                         hessian ? &h : nullptr);
       if(!(e < std::numeric_limits<double>::infinity()))
       {

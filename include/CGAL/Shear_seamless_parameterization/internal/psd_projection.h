@@ -34,15 +34,19 @@ enum class Hessian_projection
   Exact_when_definite
 };
 
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// What one evaluation of a `NewtonProblem` does with the negative eigenvalues of its element
+/// Hessians (the optimizer chooses it per iteration from `Hessian_projection`).
+enum class Eigenvalue_filter
+{
+  Clamp,     ///< set to 0
+  Absolute,  ///< replaced by their absolute values
+  None       ///< kept (the exact Hessian, which may be indefinite)
+};
+
 namespace internal {
 
-// what project_to_psd() does with the negative eigenvalues of an element Hessian
-enum class Psd_filter
-{
-  Clamp,     // set to 0
-  Absolute,  // replaced by their absolute values
-  None       // kept (the exact Hessian)
-};
+typedef Eigenvalue_filter Psd_filter;
 
 // Projects a small symmetric matrix to the cone of positive semi-definite matrices by clamping
 // its negative eigenvalues to zero (projected Newton, Teran et al. 2005). A matrix that is already

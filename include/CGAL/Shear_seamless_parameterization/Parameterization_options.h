@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_PARAMETERIZATION_OPTIONS_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_PARAMETERIZATION_OPTIONS_H
+
+#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
+#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
+#include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
+#include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_visitor.h>
+#include <CGAL/Shear_seamless_parameterization/check_input.h>
+#include <CGAL/Shear_seamless_parameterization/distortion.h>
+
+#include <functional>
+#include <string>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// The regularization energy `E_reg` of eq. 13.
+enum class Regularizer
+{
+  Symmetric_Dirichlet,  ///< `E_iso` (eq. 3), the paper's Table 1
+  MIPS,                 ///< `E_conf` (eq. 4), the paper's Table 2
+  Frame_alignment,      ///< `E_frame` (eq. 6), the paper's Fig. 11
+  Smoothness            ///< `E_smooth` (eq. 12), the paper's Table 2 (with `shear`)
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// Which edges the cross field is aligned with (with `Parameterization_options::align_to_features`).
+enum class Feature_edges
+{
+  Detected,          ///< the sharp edges found by `detect_sharp_edges()`
+  User,              ///< the edges marked `true` in the edge property map `"e:user_feature"` of the mesh
+                     ///< (`read_triangle_mesh()` fills it from OBJ `l` polylines)
+  Detected_and_user  ///< both (the default; without an `"e:user_feature"` map, the detected ones)
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// Options of `parameterize()` and `Shear_seamless_parameterizer_3`.
+struct Parameterization_options
+{
+  Regularizer regularizer = Regularizer::Symmetric_Dirichlet;  ///< `E_reg`
+  double shear_weight = 10.;        ///< `lambda` of eq. 13; 0 switches the shear term off
+  bool align_to_features = true;    ///< align the field with sharp edges
+  double feature_angle = 60.;       ///< dihedral angle (degrees) above which an edge is sharp
+  Feature_edges feature_edges = Feature_edges::Detected_and_user;  ///< which edges are features
+  bool cancel_adjacent_cones = true;  ///< cancel adjacent cones of opposite signs
+  bool optimize = true;             ///< false: stop after the initial layout
+  Cross_field_options field;        ///< cross field options
+  Initial_layout_options layout;    ///< initial layout options
+  Newton_options newton;            ///< optimizer options
+  /// called after every Newton iteration (may be empty); return false to stop
+  std::function<bool(const Newton_iteration&)> progress;
+  /// progress log of the phases (may be empty), for long runs: called with one short line
+  /// (no newline) when each phase starts (`"cut graph ..."`) and when it ends, with what it
+  /// found and its time (`"cut graph: 812 seam edges (0.021 s)"`). The phases, in order:
+  /// `input check`, `sharp edges and cross field`, `matchings and cones`, `cut graph`,
+  /// `seamless space`, `initial layout` (with one line per Poisson solve, stiffening round and
+  /// untangling round, prefixed `"initial layout: "`, unless `layout.log` is set), `hinge
+  /// terms` (smoothness only), `Newton` (not with `optimize == false`) and `distortion
+  /// measures`. `compute_seamless_start()` and `optimize_and_measure()` log their phases too.
+  std::function<void(const std::string&)> log;
+
+  Parameterization_options() { newton.energy_tolerance = 1e-6; }
+};
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// What `parameterize()` did: the statistics of the paper's tables and the time of each phase.
+struct Parameterization_report
+{
+  Error_code code = OK;                 ///< result
+  std::string message;                  ///< a sentence about the result
+  Mesh_topology topology;               ///< the input's counts
+  Cross_field_statistics field;         ///< field, matchings and cones
+  Cut_graph_statistics cut;             ///< cut graph
+  std::size_t seam_wedges = 0;          ///< UV corners (Seam_mesh vertices)
+  Initial_layout_statistics layout;     ///< initial layout
+  /// the projection of a given start map onto the seamless maps (with `Stage_maps::start_uv_map()`)
+  Map_projection_report start_map;
+  Newton_report newton;                 ///< optimization
+  Newton_timings newton_timings;        ///< the times of the optimizer's phases (analysis, per iteration)
+  Distortion_report distortion;         ///< of the final map, scaled to the surface area
+  /// the unit of length of the normalized points (moved in place) the pipeline ran on, in the units
+  /// of the input (the square root of its total area; 1 until the input check passed). The
+  /// gradient norms of `newton.history` are in the normalized units.
+  double normalization_scale = 1.;
+  std::size_t flipped_faces = 0;        ///< of the final map (exact predicate)
+  double seam_residual = 0.;            ///< of the final map
+  double field_seconds = 0.;            ///< sharp edges, field, matchings and cones
+  double cut_seconds = 0.;              ///< cut graph
+  double space_seconds = 0.;            ///< seamless space and problem set-up
+  double layout_seconds = 0.;           ///< initial layout
+  double optimization_seconds = 0.;     ///< Newton
+  double total_seconds = 0.;            ///< everything
+};
+
+namespace internal {
+
+inline const char* regularizer_name(Regularizer r)
+{
+  switch(r)
+  {
+    case Regularizer::Symmetric_Dirichlet: return "iso";
+    case Regularizer::MIPS: return "MIPS";
+    case Regularizer::Frame_alignment: return "frame";
+    case Regularizer::Smoothness: return "smooth";
+  }
+  return "";
+}
+
+} // namespace internal
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_PARAMETERIZATION_OPTIONS_H
