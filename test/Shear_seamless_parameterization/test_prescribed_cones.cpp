@@ -299,12 +299,28 @@ TEST(Prescribed_cones, boundary_cones_can_be_added_on_the_boundary)
   Mesh m;  // flat square: its 4 corners, and +1 / -1 in the middle of the bottom / top sides
   ssp_test::make_square(m, 10);
   auto cone = m.add_property_map<Vertex, int>("v:square", 0).first;
+  auto interior_degree = [&](Vertex v) {
+    int n = 0;
+    for(auto h : CGAL::halfedges_around_target(halfedge(v, m), m)) n += !is_border(edge(h, m), m);
+    return n;
+  };
   for(Vertex v : vertices(m))
   {
     const auto& q = m.point(v);
     if((q.x() == 0 || q.x() == 1) && (q.y() == 0 || q.y() == 1)) put(cone, v, 1);
-    if(std::abs(q.x() - 0.5) < 1e-12 && q.y() == 0) put(cone, v, 1);
-    if(std::abs(q.x() - 0.5) < 1e-12 && q.y() == 1) put(cone, v, -1);
+    // side vertices with two interior edges (a field turning by pi/2 over one edge cannot be rounded)
+    if(q.x() > 0.35 && q.x() < 0.65 && q.y() == 0 && interior_degree(v) >= 2 && get(cone, v) == 0)
+    {
+      bool first = true;
+      for(Vertex w : vertices(m)) first = first && !(get(cone, w) == 1 && m.point(w).y() == 0 && m.point(w).x() > 0);
+      if(first) put(cone, v, 1);
+    }
+    if(q.x() > 0.35 && q.x() < 0.65 && q.y() == 1 && interior_degree(v) >= 2)
+    {
+      bool first = true;
+      for(Vertex w : vertices(m)) first = first && get(cone, w) != -1;
+      if(first) put(cone, v, -1);
+    }
   }
   Result r = prescribe(m, cone, "square_pair");
   ASSERT_EQ(r.code, SSP::OK) << r.message;
