@@ -17,7 +17,7 @@ if(SSP_INSTALL)
             "-DSSP_MESH=${SSP_DEMO_MESH_DIR}/elephant.off"
             "-DSSP_GENERATOR=${CMAKE_GENERATOR}" "-DSSP_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
             -P "${_ssp_pkg}/run_find_package_test.cmake")
-  set_tests_properties(package_find_package PROPERTIES LABELS package TIMEOUT 900)
+  set_tests_properties(package_find_package PROPERTIES LABELS package TIMEOUT 1800)   # one CGAL TU; slow on a busy machine
 endif()
 
 add_test(NAME package_add_subdirectory
@@ -26,5 +26,5 @@ add_test(NAME package_add_subdirectory
           "-DSSP_GENERATOR=${CMAKE_GENERATOR}" "-DSSP_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
           "-DSSP_EXTRA_ARGS=-DSSP_WITH_PNG=${SSP_WITH_PNG}"
           -P "${_ssp_pkg}/run_add_subdirectory_test.cmake")
-set_tests_properties(package_version_matches_header package_add_subdirectory PROPERTIES LABELS package TIMEOUT 900)
+set_tests_properties(package_version_matches_header package_add_subdirectory PROPERTIES LABELS package TIMEOUT 1800)
 unset(_ssp_pkg)
