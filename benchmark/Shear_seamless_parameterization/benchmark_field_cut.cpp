@@ -12,6 +12,7 @@
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/Shear_seamless_parameterizer_3.h>
 
 #include <Eigen/Sparse>
 
@@ -89,20 +90,14 @@ int main(int argc, char** argv)
       std::cerr << file << ": " << msg << "\n";
       continue;
     }
-    auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-    auto angle = m.add_property_map<Mesh::Face_index, double>("f:angle", 0.).first;
-    auto matching = m.add_property_map<Mesh::Edge_index, int>("e:matching", 0).first;
-    auto cone = m.add_property_map<Mesh::Vertex_index, int>("v:cone", 0).first;
-    auto seam = m.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
     const auto t0 = std::chrono::steady_clock::now();
-    SSP::detect_sharp_edges(m, 60., sharp);
-    SSP::Cross_field_statistics fs;
-    SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &fs);
-    SSP::compute_matchings_and_cones(m, angle, matching, cone, &fs);
-    SSP::Cut_graph_statistics cs;
-    SSP::compute_cut_graph(m, cone, sharp, seam, &cs);
+    SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer;
     SSP::Seamless_space<Mesh> space;
-    const SSP::Error_code code = space.build(m, seam, angle, matching);
+    Eigen::VectorXd y;
+    SSP::Parameterization_report report;
+    const SSP::Error_code code = parameterizer.compute_start(m, space, y, report, &msg, SSP::Stage_maps<>(), SSP::Start_stage::Space);
+    const SSP::Cross_field_statistics& fs = report.field;
+    const SSP::Cut_graph_statistics& cs = report.cut;
     const double total = seconds_since(t0);
     const double chol = cholesky_seconds(m, 3);
     const std::string name = file.substr(file.find_last_of('/') + 1);

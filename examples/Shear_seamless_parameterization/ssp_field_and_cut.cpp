@@ -17,6 +17,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/Shear_seamless_parameterizer_3.h>
 
 #include <cstdlib>
 #include <cstdio>
@@ -87,31 +88,33 @@ static int run(int argc, char** argv)
     std::cerr << "error: " << input << ": " << message << "\n";
     return EXIT_FAILURE;
   }
-  // Results live in property maps of the mesh, as CGAL users expect.
+  // The parameterizer's first stages, up to the seamless space; the results go to property
+  // maps of the mesh, as CGAL users expect.
   auto sharp = sm.add_property_map<edge_descriptor, bool>("e:sharp", false).first;
   auto angle = sm.add_property_map<face_descriptor, double>("f:frame_angle", 0.).first;
   auto matching = sm.add_property_map<edge_descriptor, int>("e:matching", 0).first;
   auto cone = sm.add_property_map<vertex_descriptor, int>("v:cone_index", 0).first;
   auto seam = sm.add_property_map<edge_descriptor, bool>("e:on_seam", false).first;
-
-  const std::size_t n_sharp = features ? SSP::detect_sharp_edges(sm, feature_angle, sharp) : 0;
-  options.align_to_features = features;
-  SSP::Cross_field_statistics fs;
-  if(SSP::compute_cross_field(sm, sharp, angle, options, &fs) != SSP::OK ||
-     SSP::compute_matchings_and_cones(sm, angle, matching, cone, &fs) != SSP::OK)
-  {
-    std::cerr << "error: the cross field solve failed\n";
-    return EXIT_FAILURE;
-  }
-  SSP::Cut_graph_statistics cs;
-  SSP::compute_cut_graph(sm, cone, sharp, seam, &cs);
+  SSP::Parameterization_options po;
+  po.field = options;
+  po.align_to_features = features;
+  po.feature_angle = feature_angle;
+  po.feature_edges = SSP::Feature_edges::Detected;
+  SSP::Shear_seamless_parameterizer_3<Surface_mesh> parameterizer(po);
   SSP::Seamless_space<Surface_mesh> space;
-  const SSP::Error_code code = space.build(sm, seam, angle, matching);
-  if(code != SSP::OK)
+  Eigen::VectorXd y;
+  SSP::Parameterization_report report;
+  const auto maps = SSP::Stage_maps<>().feature_edge_map(sharp, SSP::Map_use::Output).frame_angle_map(angle)
+                                      .matching_map(matching).cone_index_map(cone).seam_map(seam);
+  if(parameterizer.compute_start(sm, space, y, report, &message, maps, SSP::Start_stage::Space) != SSP::OK)
   {
-    std::cerr << "error: seamless space: " << space.message() << "\n";
+    std::cerr << "error: " << message << "\n";
     return EXIT_FAILURE;
   }
+  std::size_t n_sharp = 0;
+  for(edge_descriptor e : edges(sm)) n_sharp += get(sharp, e);
+  const SSP::Cross_field_statistics& fs = report.field;
+  const SSP::Cut_graph_statistics& cs = report.cut;
 
   std::cout << "mesh            " << input << ": " << topo.faces << " faces, genus " << topo.genus << ", "
             << topo.boundary_loops << " boundary loops\n"

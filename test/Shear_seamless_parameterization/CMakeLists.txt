@@ -20,7 +20,7 @@ endfunction()
 ssp_gtest(test_energies test_energies.cpp)
 ssp_gtest(test_mesh_io test_mesh_io.cpp test_rendering.cpp)
 ssp_gtest(test_field_cut test_field_cut.cpp test_prescribed_cones.cpp)
-ssp_gtest(test_layout test_layout.cpp test_given_map.cpp)
+ssp_gtest(test_layout test_layout.cpp test_given_map.cpp test_library_api.cpp)
 
 # The programs, as a user runs them: one CTest per case of test_programs.sh (each case checks
 # what one option changes, or that a bad input or output is refused with a named reason and no file).

@@ -1,17 +1,13 @@
-// The first half of the pipeline with its property maps, shared by the test suites:
-// sharp edges, cross field, matchings and cones, cut graph, seamless space, and optionally
-// the seamless problem with its initial layout.
+// The first half of the pipeline with its property maps, shared by the test suites: the
+// parameterizer's compute_start() up to the field, the seamless space, or the initial layout,
+// with the stages' results in maps of the test (Map_use::Output), and the seamless problem.
 #ifndef SSP_TEST_PIPELINE_FIXTURE_H
 #define SSP_TEST_PIPELINE_FIXTURE_H
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <CGAL/Shear_seamless_parameterization/Cross_field.h>
-#include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
-#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
-#include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
-#include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/Shear_seamless_parameterizer_3.h>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +53,8 @@ struct Pipeline
   SSP::Error_code layout_code = SSP::OK;
   Eigen::VectorXd y;
 
+  SSP::Parameterization_report report;
+
   Pipeline(Mesh& mesh, Stage stage, bool features = true) : m(mesh)
   {
     sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
@@ -64,15 +62,28 @@ struct Pipeline
     angle = m.add_property_map<Mesh::Face_index, double>("f:angle", 0.).first;
     matching = m.add_property_map<Mesh::Edge_index, int>("e:matching", 0).first;
     cone = m.add_property_map<Mesh::Vertex_index, int>("v:cone", 0).first;
-    if(features) SSP::detect_sharp_edges(m, 60., sharp);
-    EXPECT_EQ(SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options(), &field_stats), SSP::OK);
-    EXPECT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &field_stats), SSP::OK);
-    if(stage == Field) return;
-    EXPECT_EQ(SSP::compute_cut_graph(m, cone, sharp, seam, &cut_stats), SSP::OK);
-    space_code = space.build(m, seam, angle, matching);
+    SSP::Parameterization_options options;
+    options.align_to_features = features;
+    options.feature_edges = SSP::Feature_edges::Detected;
+    SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer(options);
+    const auto maps = SSP::Stage_maps<>()
+                          .feature_edge_map(sharp, SSP::Map_use::Output)
+                          .frame_angle_map(angle)
+                          .matching_map(matching)
+                          .cone_index_map(cone)
+                          .seam_map(seam);
+    const SSP::Start_stage last = stage == Field ? SSP::Start_stage::Field
+                                : stage == Space ? SSP::Start_stage::Space : SSP::Start_stage::Layout;
+    std::string message;
+    const SSP::Error_code code = parameterizer.compute_start(m, space, y, report, &message, maps, last);
+    field_stats = report.field;
+    cut_stats = report.cut;
+    layout_stats = report.layout;
+    if(stage == Field) { EXPECT_EQ(code, SSP::OK) << message; return; }
+    space_code = (stage == Space) ? code : (space.wedge_count() > 0 ? SSP::OK : code);
     if(stage == Space || space_code != SSP::OK) return;
+    layout_code = code;
     problem.reset(new SSP::Seamless_problem<Mesh>(m, space));
-    layout_code = SSP::compute_initial_layout(*problem, y, SSP::Initial_layout_options(), &layout_stats);
   }
 
   int euler() const { return int(num_vertices(m)) - int(num_edges(m)) + int(num_faces(m)); }

@@ -257,7 +257,8 @@ TEST(Seamless_problem, smoothness_hinges_vanish_on_the_exact_cube_layout_and_mat
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Smoothness_energy> Energy;
   // the Poisson layout of the cube is J = A on every face: the transported Jacobians agree
   // across every edge, seams included (this checks R_kappa and the seam rotations R_m)
-  EXPECT_LT(SSP::Seamless_objective<Mesh, Energy>(pb, Energy({0., 1.})).energy(r.y), 1e-20);
+  const SSP::Seamless_objective<Mesh, Energy> smoothness_only(pb, Energy({0., 1.}));
+  EXPECT_LT(smoothness_only.energy(r.y), 1e-20);
   // assembled gradient in y against central differences, at a perturbed point
   const Energy E({10., 1.});
   Eigen::VectorXd y = r.y;

@@ -10,6 +10,15 @@ J_{11})\f$ (and its concatenation for hinges). Where the energy is not defined (
 \f$\det J \le 0\f$ for barrier energies) `evaluate()` returns \f$+\infty\f$ and zero
 derivatives, never NaN.
 
+What the optimizer requires is `kind`, `Element_data`, `Input` and `evaluate()`; the other
+members are optional and used when present: `element_data()` makes the per-element data from
+what the problem knows of the element (`Face_context`, `Hinge_context`; without it the data is
+default-constructed), and `projected_hessian()` replaces the optimizer's eigen-decomposition
+clamp of the exact Hessian (with `Hessian_projection::Clamp`). A `Weighted_sum` of models is
+itself accepted everywhere a model is (it projects the sum, not each term). The chain-rule kit
+to write one is in `Jacobian_invariants.h`, and `check_derivatives()` checks it against finite
+differences; the manual's examples page shows a new energy end to end.
+
 \cgalHasModel `CGAL::Shear_seamless_parameterization::Symmetric_Dirichlet_energy`
 \cgalHasModel `CGAL::Shear_seamless_parameterization::MIPS_energy`
 \cgalHasModel `CGAL::Shear_seamless_parameterization::Shear_energy`
@@ -51,13 +60,10 @@ public:
 
   /// returns the value and writes the gradient and the exact Hessian where the pointers are not null
   double evaluate(const Input& x, const Element_data& data, Gradient* gradient, Hessian* hessian) const;
-  /// returns the value
-  double value(const Input& x, const Element_data& data) const;
-  /// returns the gradient
-  Gradient gradient(const Input& x, const Element_data& data) const;
-  /// returns the exact Hessian
-  Hessian hessian(const Input& x, const Element_data& data) const;
-  /// returns the Hessian with its negative eigenvalues clamped to zero
+  /// (optional) returns the data of a face (for a face energy; `Hinge_context` for a hinge energy)
+  Element_data element_data(const Face_context& context) const;
+  /// (optional) returns a positive semi-definite approximation of the Hessian (e.g. in closed
+  /// form), used instead of clamping the exact one's eigenvalues
   Hessian projected_hessian(const Input& x, const Element_data& data) const;
 
   /// @}

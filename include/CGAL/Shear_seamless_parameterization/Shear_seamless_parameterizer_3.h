@@ -42,6 +42,16 @@
 namespace CGAL {
 namespace Shear_seamless_parameterization {
 
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// The last stage `Shear_seamless_parameterizer_3::compute_start()` runs.
+enum class Start_stage
+{
+  Field,   ///< features, cross field, matchings and cones
+  Cut,     ///< and the cut graph
+  Space,   ///< and the seamless space
+  Layout   ///< and the start `y` (initial layout or given start map): the default
+};
+
 namespace internal {
 
 typedef Weighted_sum<Shear_energy, Symmetric_Dirichlet_energy, MIPS_energy, Frame_alignment_energy> Face_pipeline_energy;
@@ -191,10 +201,14 @@ public:
   /// to the output maps or the default ones). `y` is returned in the units of `tm`, i.e. for a
   /// `Seamless_problem` built on `tm` as it is after the call (the points are put back), for
   /// callers that run several energies from one start with `optimize()`.
+  ///
+  /// With `last` before `Start_stage::Layout` it stops after that stage (`y` is then empty,
+  /// and `space` not built before `Start_stage::Space`): the field, cones and cut of a mesh
+  /// without a layout.
   template <class Slots = typename Stage_maps<>::Slots_type>
   Error_code compute_start(TriangleMesh& tm, Seamless_space<TriangleMesh>& space, Eigen::VectorXd& y,
                            Parameterization_report& r, std::string* message = nullptr,
-                           const Stage_maps<Slots>& maps = Stage_maps<Slots>())
+                           const Stage_maps<Slots>& maps = Stage_maps<Slots>(), Start_stage last = Start_stage::Layout)
   {
     std::string ignored;
     if(message == nullptr) message = &ignored;
@@ -207,7 +221,7 @@ public:
     r.normalization_scale = points.scale();
     Working_maps work(tm);
     std::unique_ptr<Seamless_problem<TriangleMesh>> problem;
-    code = start(tm, maps, work, space, y, r, message, problem);
+    code = start(tm, maps, work, space, y, r, message, problem, last);
     write_stage_outputs(tm, maps, work);
     y *= points.scale();  // in the units of tm
     return code;
@@ -377,7 +391,7 @@ private:
   template <class Slots>
   Error_code start(TriangleMesh& tm, const Stage_maps<Slots>& maps, Working_maps& w, Seamless_space<TriangleMesh>& space,
                    Eigen::VectorXd& y, Parameterization_report& r, std::string* message,
-                   std::unique_ptr<Seamless_problem<TriangleMesh>>& problem)
+                   std::unique_ptr<Seamless_problem<TriangleMesh>>& problem, Start_stage last = Start_stage::Layout)
   {
     typedef Stage_maps<Slots> M;
     const Parameterization_options& options = m_options;
@@ -486,6 +500,7 @@ private:
           }
     }
 
+    if(last == Start_stage::Field) return OK;
     phase.start("cut graph");
     if(given_seams)
     {
@@ -509,6 +524,7 @@ private:
       r.cut_seconds = phase.end(std::to_string(r.cut.seam_edges) + " seam edges");
     }
 
+    if(last == Start_stage::Cut) return OK;
     phase.start("seamless space");
     code = space.build(tm, w.seams, w.angles, w.matchings);
     if(code != OK)
@@ -519,6 +535,12 @@ private:
       return code;
     }
     r.seam_wedges = space.wedge_count();
+    if(last == Start_stage::Space)
+    {
+      r.space_seconds = phase.end(std::to_string(r.seam_wedges) + " UV corners, " + std::to_string(2 * space.free_count()) +
+                                  " unknowns");
+      return OK;
+    }
     problem.reset(new Seamless_problem<TriangleMesh>(tm, space));
     r.space_seconds = phase.end(std::to_string(r.seam_wedges) + " UV corners, " + std::to_string(problem->dimension()) +
                                 " unknowns");

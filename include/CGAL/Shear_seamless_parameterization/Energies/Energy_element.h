@@ -82,10 +82,11 @@ struct Hinge_context
 
 namespace internal {
 
-// Shared plumbing of the energy policies: value() and projected_hessian() from evaluate().
+// Shared plumbing of the energy policies: value(), gradient(), hessian() and clamped_hessian()
+// from evaluate(), and the data of the built-in energies (element_data()).
 // Derived::evaluate(input, data, gradient*, hessian*) returns the value; it returns +infinity
 // and leaves zero derivatives where the energy is not defined (never NaN).
-template <class Derived, int N, class Input, class Data>
+template <class Derived, int N, class InputType, class Data>
 class Energy_base
 {
 public:
@@ -93,6 +94,7 @@ public:
   using Gradient = Eigen::Matrix<double, N, 1>;
   using Hessian = Eigen::Matrix<double, N, N>;
   using Element_data = Data;
+  using Input = InputType;
 
   double value(const Input& x, const Data& data = Data()) const
   {
