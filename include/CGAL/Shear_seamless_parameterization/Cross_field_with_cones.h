@@ -99,7 +99,7 @@ inline bool solve_connection_constraints(const std::vector<Connection_constraint
 /// handles or several boundary loops). The frame angle is then integrated over a spanning tree
 /// of the dual graph: the field is parallel for the corrected connection, so its residual angle
 /// across an edge is `x_e`. The rounding that defines the matchings needs `|x_e| < pi/4`: edges
-/// above `0.97 pi/4` are clamped there and the others solved again, until none is above.
+/// above `pi/4 - 1e-4` are clamped there and the others solved again, until none is above.
 ///
 /// Boundary (with `options.align_to_boundary`, the default): each face with a boundary edge is
 /// aligned with it (with the longest one if several, as in `compute_cross_field()`), and the
@@ -218,7 +218,7 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
   }
 
   // the largest correction per edge: the rounding that defines the matchings needs |x_e| < pi/4
-  const double limit = 0.97 * M_PI / 4.;
+  const double limit = M_PI / 4. - 1e-4;
 
   // one-ring rows: the walk of compute_matchings_and_cones() (clockwise, crossing next(h))
   std::vector<internal::Connection_constraint> rows;
@@ -420,14 +420,11 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
   std::vector<Loop_row> loops;
   auto make_loop = [&](const std::unordered_map<std::size_t, double>& coef, double offset) {
     Loop_row l;
-    double t = 0.;
     for(const auto& c : coef)
-      if(c.second != 0.)
-      {
-        l.row.coef.emplace_back(c.first, c.second);
-        t += c.second * canonical_transport(c.first);
-      }
-    std::sort(l.row.coef.begin(), l.row.coef.end());
+      if(c.second != 0.) l.row.coef.emplace_back(c.first, c.second);
+    std::sort(l.row.coef.begin(), l.row.coef.end());  // deterministic sums
+    double t = 0.;
+    for(const auto& c : l.row.coef) t += c.second * canonical_transport(c.first);
     l.base = offset - t;
     if(!l.row.coef.empty()) loops.push_back(l);
   };
@@ -458,7 +455,6 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
   if(options.align_to_boundary && has_border)
   {
     std::vector<char> seen(idx.halfedge_list.size(), 0);
-    bool first = true;
     for(std::size_t hi = 0; hi < idx.halfedge_list.size(); ++hi)
     {
       const auto h0 = idx.halfedge_list[hi];
@@ -470,8 +466,7 @@ Error_code compute_cross_field_with_cones(const TriangleMesh& tm, VertexIndexMap
         const std::size_t fi = idx.f(face(opposite(h, tm), tm));
         if(ref == std::size_t(-1) || fi == root) ref = fi;
       }
-      if(first && ref == root) { first = false; continue; }
-      if(ref == root) continue;
+      if(ref == root) continue;  // the root's loop
       std::unordered_map<std::size_t, double> coef;
       add_root_path(ref, 1., coef);
       make_loop(coef, face_target[ref] - face_target[root]);
