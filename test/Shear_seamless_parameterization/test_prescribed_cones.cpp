@@ -473,3 +473,30 @@ TEST(Prescribed_cones, shared_default_and_moved_cones_come_back)
   EXPECT_EQ(r.mismatches, 0u);
   EXPECT_EQ(r.stats.cones, 8u);
 }
+
+// genus 133: the uncancelled cones of the default field come back (266 handle loops rounded);
+// after cancel_adjacent_cones some cone sets need a turn of more than pi/4 across an edge (a
+// regular vertex of valence 3 with a large angle defect) and are refused with the reason
+TEST(Prescribed_cones, cheese_cones_come_back_without_cancellation)
+{
+  Mesh m;
+  read(ssp_test::demo_dir() + "/cheese.off", m);
+  auto sharp = m.add_property_map<Edge, bool>("e:cheese_sharp", false).first;
+  auto angle = m.add_property_map<Face, double>("f:cheese", 0.).first;
+  auto matching = m.add_property_map<Edge, int>("e:cheese", 0).first;
+  auto cone = m.add_property_map<Vertex, int>("v:cheese", 0).first;
+  SSP::detect_sharp_edges(m, 60., sharp);
+  ASSERT_EQ(SSP::compute_cross_field(m, sharp, angle), SSP::OK);
+  ASSERT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, nullptr, false), SSP::OK);
+  Result r = prescribe(m, cone, "cheese");
+  ASSERT_EQ(r.code, SSP::OK) << r.message;
+  EXPECT_EQ(r.mismatches, 0u);
+  EXPECT_GT(r.stats.cones, 1000u);
+  std::cout << "[prescribed cones] cheese.off (genus 133): " << r.stats.cones << " cones recovered in " << r.seconds
+            << " s" << std::endl;
+  ASSERT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, nullptr, true), SSP::OK);
+  std::string msg;
+  EXPECT_EQ(SSP::compute_cross_field_with_cones(m, cone, angle, SSP::Cross_field_options(), nullptr, &msg),
+            SSP::ERROR_INVALID_CONES);
+  EXPECT_NE(msg.find("cannot be realized"), std::string::npos) << msg;
+}
