@@ -29,7 +29,7 @@ set(SSP_EXAMPLES
   custom_solver)     # solver traits of your own (a model of NewtonSolverTraits)
 set(SSP_EXAMPLE_MESH_default_pipeline elephant.off)
 set(SSP_EXAMPLE_MESH_field_and_seam_mesh eight.off)
-set(SSP_EXAMPLE_MESH_user_cones elephant.off)
+set(SSP_EXAMPLE_MESH_user_cones blobby.off)
 set(SSP_EXAMPLE_MESH_user_seams elephant.off)
 set(SSP_EXAMPLE_MESH_start_from_obj elephant.off)
 set(SSP_EXAMPLE_MESH_custom_energy elephant.off)

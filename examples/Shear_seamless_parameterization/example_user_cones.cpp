@@ -24,7 +24,7 @@ namespace SSP = CGAL::Shear_seamless_parameterization;
 
 int main(int argc, char** argv)
 {
-  const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/elephant.off");
+  const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/blobby.off");
   Mesh mesh;
   std::string message;
   if(SSP::read_triangle_mesh(input, mesh, &message) != SSP::OK) { std::cerr << message << "\n"; return EXIT_FAILURE; }
@@ -32,13 +32,13 @@ int main(int argc, char** argv)
   // 8 vertices far from each other (farthest-point sampling), each a cone of index +1.
   auto cone = mesh.add_property_map<Vertex, int>("v:my_cones", 0).first;
   std::vector<double> distance(num_vertices(mesh), 1e300);
-  Vertex next = *vertices(mesh).begin();
+  Vertex farthest = *vertices(mesh).begin();
   for(int k = 0; k < 8; ++k)
   {
-    put(cone, next, 1);
+    put(cone, farthest, 1);
     for(Vertex v : vertices(mesh))
-      distance[v] = std::min(distance[v], CGAL::squared_distance(mesh.point(v), mesh.point(next)));
-    for(Vertex v : vertices(mesh)) if(distance[v] > distance[next]) next = v;
+      distance[v] = std::min(distance[v], CGAL::squared_distance(mesh.point(v), mesh.point(farthest)));
+    for(Vertex v : vertices(mesh)) if(distance[v] > distance[farthest]) farthest = v;
   }
 
   // Map_use::Input: the cones are given. The pipeline computes the smoothest cross field with
