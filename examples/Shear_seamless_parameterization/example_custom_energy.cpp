@@ -3,8 +3,10 @@
 //   E(J) = |J|_F^2 - 2 sqrt(|J|_F^2 + 2 det J) + 2,
 // a function phi(F, D) of two invariants, F = |J|_F^2 and D = det J. The kit gives each
 // invariant's value, gradient and (constant) Hessian in vec(J); compose() applies the chain
-// rule, so the energy only states phi's partial derivatives. E is +infinity for det J <= 0:
-// the optimizer never steps there, and the line search never crosses into it (a barrier).
+// rule, so the energy only states phi's partial derivatives. E is +infinity for det J <= 0,
+// where it is not defined; but it stays finite as det J -> 0+, so it is no barrier: alone
+// (10 shear + ARAP) it leaves the nearly degenerate faces of the start as they are (tau max
+// ~1e7 on elephant.off). So it is combined with the symmetric Dirichlet barrier below.
 //
 //   example_custom_energy [INPUT]
 
@@ -12,6 +14,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/check_derivatives.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
@@ -63,7 +66,7 @@ struct Arap_energy
 
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
-typedef SSP::Weighted_sum<SSP::Shear_energy, Arap_energy> Energy;
+typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy, Arap_energy> Energy;
 
 int main(int argc, char** argv)
 {
@@ -78,18 +81,19 @@ int main(int argc, char** argv)
     if(!c.passed()) return EXIT_FAILURE;
   }
 
-  // 2. Use it: 10 shear + ARAP, a compile-time sum with run-time weights, passed to the class.
+  // 2. Use it: 10 shear + iso + ARAP, a compile-time sum with run-time weights, given to the class.
   const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/elephant.off");
   Mesh mesh;
   std::string message;
   if(SSP::read_triangle_mesh(input, mesh, &message) != SSP::OK) { std::cerr << message << "\n"; return EXIT_FAILURE; }
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
-  SSP::Shear_seamless_parameterizer_3<Mesh, Energy> parameterizer(SSP::Parameterization_options(), Energy({10., 1.}));
+  SSP::Shear_seamless_parameterizer_3<Mesh, Energy> parameterizer(SSP::Parameterization_options(), Energy({10., 1., 1.}));
   SSP::Parameterization_report r;
   if(parameterizer.parameterize(mesh, uv, SSP::Stage_maps<>(), &r) != SSP::OK)
   { std::cerr << input << ": " << r.message << "\n"; return EXIT_FAILURE; }
-  std::cout << input << ": shear + ARAP, " << r.newton.iterations << " Newton iterations (" << r.newton.stop_reason
-            << "), theta " << r.distortion.theta_stats.mean << " deg, tau " << r.distortion.tau_stats.mean << ", "
+  std::cout << input << ": shear + iso + ARAP, " << r.newton.iterations << " Newton iterations (" << r.newton.stop_reason
+            << "), theta " << r.distortion.theta_stats.mean << " deg, tau " << r.distortion.tau_stats.mean << " (max "
+            << r.distortion.tau_stats.max << "), "
             << r.flipped_faces << " flipped faces\n";
-  return EXIT_SUCCESS;
+  return r.distortion.tau_stats.max < 100. ? EXIT_SUCCESS : EXIT_FAILURE;
 }
