@@ -8,6 +8,7 @@
 /// \file Shear_seamless_parameterization.h
 /// The umbrella header: includes every public header of the package.
 
+#include <CGAL/Shear_seamless_parameterization/Build_configuration.h>
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/check_input.h>
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>

@@ -341,10 +341,15 @@ TEST(Cross_field, lone_cone_pair_on_a_torus_is_cancelled)
     Mesh m;
     ssp_test::make_torus(m, 6., 1., 60, 12);
     Pipeline p(m, Pipeline::Field, false);
-    EXPECT_EQ(p.field_stats.cancelled_torus_cone_pairs, 1u);
-    EXPECT_EQ(p.field_stats.cancelled_cone_pairs, 0u);
-    EXPECT_EQ(p.field_stats.cones, 0u);
-    EXPECT_EQ(p.field_stats.index_sum, 0);
+    // the functions themselves on the points as they are (the pipeline normalizes them first:
+    // its field of this torus has its two cones elsewhere, see the layout test of this torus)
+    SSP::Cross_field_statistics fs;
+    ASSERT_EQ(SSP::compute_cross_field(m, p.sharp, p.angle, SSP::Cross_field_options(), &fs), SSP::OK);
+    ASSERT_EQ(SSP::compute_matchings_and_cones(m, p.angle, p.matching, p.cone, &fs), SSP::OK);
+    EXPECT_EQ(fs.cancelled_torus_cone_pairs, 1u);
+    EXPECT_EQ(fs.cancelled_cone_pairs, 0u);
+    EXPECT_EQ(fs.cones, 0u);
+    EXPECT_EQ(fs.index_sum, 0);
     // trivial holonomy: the faces of the whole torus comb consistently (no cut needed)
     SSP::internal::Mesh_indexing<Mesh> idx(m);
     std::vector<int> comb(num_faces(m), -1);

@@ -285,7 +285,9 @@ TEST(Newton_optimizer, minimizes_a_user_problem_with_a_visitor)
 {
   Quartic_problem problem(50);
   Eigen::VectorXd y = Eigen::VectorXd::Constant(50, 30.);
-  SSP::Newton_optimizer<SSP::Shear_energy> newton;  // the energy parameter is not used by the generic overload
+  SSP::Newton_options o;
+  o.gradient_tolerance = 1e-14;  // the default is relative to the start's (large) gradient
+  SSP::Newton_optimizer<SSP::Shear_energy> newton(o);  // the energy parameter is not used by the generic overload
   Counting_visitor visitor;
   const SSP::Newton_report r = newton.minimize(problem, y, visitor);
   EXPECT_EQ(r.code, SSP::OK);
@@ -313,13 +315,16 @@ TEST(Newton_optimizer, minimizes_a_user_problem_with_a_visitor)
 
 TEST(Newton_optimizer, a_visitor_cancels_and_keeps_the_result_so_far)
 {
-  Square_run run;
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 40, 14);
+  ssp_test::Pipeline p(m, ssp_test::Pipeline::Layout);
+  ASSERT_EQ(p.layout_code, SSP::OK);
   typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
   SSP::Newton_optimizer<Energy> newton;
   Counting_visitor visitor;
   visitor.stop_after = 2;
-  Eigen::VectorXd y = run.y();
-  const SSP::Newton_report r = newton.minimize(run.problem(), Energy({10., 1.}), y, visitor);
+  Eigen::VectorXd y = p.y;
+  const SSP::Newton_report r = newton.minimize(*p.problem, Energy({10., 1.}), y, visitor);
   EXPECT_EQ(r.code, SSP::OK);
   EXPECT_EQ(r.stop, SSP::Newton_stop::Callback);
   EXPECT_EQ(r.iterations, 2);
@@ -354,7 +359,7 @@ TEST(Newton_optimizer, the_solver_traits_factorize_the_local_blocks_too)
 
 namespace {
 
-struct Run
+struct Stage_run
 {
   Mesh& m;
   Mesh::Property_map<Halfedge, Kernel::Point_2> uv;
@@ -365,7 +370,7 @@ struct Run
   SSP::Parameterization_report report;
   SSP::Error_code code = SSP::OK;
 
-  explicit Run(Mesh& mesh, const std::string& tag) : m(mesh)
+  explicit Stage_run(Mesh& mesh, const std::string& tag) : m(mesh)
   {
     uv = m.add_property_map<Halfedge, Kernel::Point_2>("h:uv_" + tag).first;
     cones = m.add_property_map<Vertex, int>("v:cones_" + tag, 0).first;
@@ -399,7 +404,7 @@ TEST(Parameterizer, results_go_to_the_callers_maps_and_the_default_maps_are_left
 {
   Mesh m;
   ASSERT_TRUE(read_demo("elephant.off", m));
-  Run a(m, "a");
+  Stage_run a(m, "a");
   SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer(fast_options());
   a.code = parameterizer.parameterize(m, a.uv, a.outputs(), &a.report);
   ASSERT_EQ(a.code, SSP::OK) << a.report.message;
@@ -433,7 +438,7 @@ void expect_prescribed_cones_come_back(const std::string& file)
   Mesh m;
   std::string message;
   ASSERT_EQ(SSP::read_triangle_mesh(file, m, &message), SSP::OK) << message;
-  Run a(m, "a");
+  Stage_run a(m, "a");
   SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer(fast_options());
   ASSERT_EQ(parameterizer.parameterize(m, a.uv, a.outputs(), &a.report), SSP::OK) << a.report.message;
   auto given = m.add_property_map<Vertex, int>("v:given", 0).first;
@@ -456,7 +461,7 @@ void expect_prescribed_cones_come_back(const std::string& file)
       put(given, to, get(given, from));
       put(given, from, 0);
     }
-    Run b(m, moved ? "moved" : "same");
+    Stage_run b(m, moved ? "moved" : "same");
     auto maps = SSP::Stage_maps<>().cone_index_map(given, SSP::Map_use::Input).seam_map(b.seams);
     ASSERT_EQ(parameterizer.parameterize(m, b.uv, maps, &b.report), SSP::OK) << b.report.message;
     std::size_t n = 0;
@@ -510,10 +515,10 @@ TEST(Parameterizer, given_field_gives_the_computed_result_bit_for_bit)
 {
   Mesh m;
   ASSERT_TRUE(read_demo("eight.off", m));
-  Run a(m, "a");
+  Stage_run a(m, "a");
   SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer(fast_options());
   ASSERT_EQ(parameterizer.parameterize(m, a.uv, a.outputs(), &a.report), SSP::OK);
-  Run b(m, "b");
+  Stage_run b(m, "b");
   auto maps = SSP::Stage_maps<>().frame_angle_map(a.field, SSP::Map_use::Input).matching_map(a.matchings, SSP::Map_use::Input)
                                  .cone_index_map(b.cones);
   ASSERT_EQ(parameterizer.parameterize(m, b.uv, maps, &b.report), SSP::OK) << b.report.message;
@@ -524,7 +529,7 @@ TEST(Parameterizer, given_field_gives_the_computed_result_bit_for_bit)
   Edge e = *edges(m).begin();
   for(Edge f : edges(m)) if(!is_border(f, m)) { e = f; break; }
   put(a.matchings, e, (get(a.matchings, e) + 1) % 4);
-  Run c(m, "c");
+  Stage_run c(m, "c");
   auto bad = SSP::Stage_maps<>().frame_angle_map(a.field, SSP::Map_use::Input).matching_map(a.matchings, SSP::Map_use::Input);
   EXPECT_EQ(parameterizer.parameterize(m, c.uv, bad, &c.report), SSP::ERROR_INVALID_FIELD);
   EXPECT_NE(c.report.message.find("matching"), std::string::npos) << c.report.message;
@@ -538,14 +543,14 @@ TEST(Parameterizer, given_seams_are_kept_and_bad_ones_refused)
 {
   Mesh m;
   ASSERT_TRUE(read_demo("eight.off", m));
-  Run a(m, "a");
+  Stage_run a(m, "a");
   SSP::Parameterization_options o = fast_options();
   SSP::Shear_seamless_parameterizer_3<Mesh> iso(o);
   ASSERT_EQ(iso.parameterize(m, a.uv, a.outputs(), &a.report), SSP::OK);
   // the seams of the first run, given to a run with another energy
   o.regularizer = SSP::Regularizer::MIPS;
   SSP::Shear_seamless_parameterizer_3<Mesh> mips(o);
-  Run b(m, "b");
+  Stage_run b(m, "b");
   auto maps = SSP::Stage_maps<>().seam_map(a.seams, SSP::Map_use::Input);
   ASSERT_EQ(mips.parameterize(m, b.uv, maps, &b.report), SSP::OK) << b.report.message;
   EXPECT_EQ(b.report.cut.seam_edges, a.report.cut.seam_edges);
@@ -559,7 +564,7 @@ TEST(Parameterizer, given_seams_are_kept_and_bad_ones_refused)
   }
   // a cut that misses the handles (no seam at all on a genus-2 surface) is refused
   auto none = m.add_property_map<Edge, bool>("e:none", false).first;
-  Run c(m, "c");
+  Stage_run c(m, "c");
   EXPECT_EQ(mips.parameterize(m, c.uv, SSP::Stage_maps<>().seam_map(none, SSP::Map_use::Input), &c.report),
             SSP::ERROR_INVALID_CUT);
   EXPECT_FALSE(c.report.message.empty());
@@ -569,7 +574,7 @@ TEST(Parameterizer, a_given_map_is_the_start_and_keeps_its_seams)
 {
   Mesh m;
   ASSERT_TRUE(read_demo("elephant.off", m));
-  Run a(m, "a");
+  Stage_run a(m, "a");
   SSP::Parameterization_options o = fast_options();
   o.shear_weight = 0.;  // iso only: then reduce shear from there
   SSP::Shear_seamless_parameterizer_3<Mesh> iso(o);
@@ -577,7 +582,7 @@ TEST(Parameterizer, a_given_map_is_the_start_and_keeps_its_seams)
   SSP::Parameterization_options o2 = fast_options();
   o2.shear_weight = 10.;
   SSP::Shear_seamless_parameterizer_3<Mesh> shear(o2);
-  Run b(m, "b");
+  Stage_run b(m, "b");
   auto maps = SSP::Stage_maps<>().start_uv_map(a.uv).seam_map(b.seams).cone_index_map(b.cones);
   ASSERT_EQ(shear.parameterize(m, b.uv, maps, &b.report), SSP::OK) << b.report.message;
   // the start map was seamless: projected at round-off; its seams and cones were kept
@@ -591,7 +596,7 @@ TEST(Parameterizer, a_given_map_is_the_start_and_keeps_its_seams)
   auto flipped = m.add_property_map<Halfedge, Kernel::Point_2>("h:flipped").first;
   // mirror the whole map: every face flipped, still seamless
   for(Halfedge h : halfedges(m)) if(!is_border(h, m)) put(flipped, h, Kernel::Point_2(-get(a.uv, h).x(), get(a.uv, h).y()));
-  Run c(m, "c");
+  Stage_run c(m, "c");
   EXPECT_EQ(shear.parameterize(m, c.uv, SSP::Stage_maps<>().start_uv_map(flipped), &c.report), SSP::ERROR_INVALID_START_MAP);
   EXPECT_FALSE(c.report.message.empty());
 }
@@ -609,7 +614,7 @@ TEST(Parameterizer, a_vertex_point_map_is_read_and_the_mesh_is_left_as_it_was)
   }
   std::vector<Kernel::Point_3> before;
   for(Vertex v : vertices(m)) before.push_back(m.point(v));
-  Run a(m, "a"), b(m, "b");
+  Stage_run a(m, "a"), b(m, "b");
   SSP::Shear_seamless_parameterizer_3<Mesh> parameterizer(fast_options());
   ASSERT_EQ(parameterizer.parameterize(m, a.uv, a.outputs(), &a.report), SSP::OK);
   ASSERT_EQ(parameterizer.parameterize(m, b.uv, b.outputs().vertex_point_map(points), &b.report), SSP::OK);
@@ -637,13 +642,13 @@ TEST(Parameterizer, user_energy_solver_and_concurrency_policies)
   SSP::Parameterization_options o = fast_options();
   SSP::Shear_seamless_parameterizer_3<Mesh, Energy, SSP::Eigen_LLT_solver_traits, CGAL::Sequential_tag> arap(o, Energy({10., 1.}));
   EXPECT_FALSE(arap.needs_hinges());
-  Run a(m, "a");
+  Stage_run a(m, "a");
   ASSERT_EQ(arap.parameterize(m, a.uv, a.outputs(), &a.report), SSP::OK) << a.report.message;
   EXPECT_EQ(a.report.flipped_faces, 0u);
   EXPECT_GT(a.report.newton.iterations, 0);
   // the energy's weights matter: without the shear term theta is larger
   SSP::Shear_seamless_parameterizer_3<Mesh, Energy> arap_only(o, Energy({0., 1.}));
-  Run b(m, "b");
+  Stage_run b(m, "b");
   ASSERT_EQ(arap_only.parameterize(m, b.uv, b.outputs(), &b.report), SSP::OK);
   EXPECT_LT(a.report.distortion.theta_stats.mean, b.report.distortion.theta_stats.mean);
   // a hinge energy asks for the hinges

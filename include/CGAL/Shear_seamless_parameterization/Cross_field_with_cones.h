@@ -125,6 +125,10 @@ inline bool solve_connection_constraints(const std::vector<Connection_constraint
 /// \tparam VertexIndexMap a `ReadablePropertyMap` from vertices to `int` (or to a floating-point
 ///         type holding integers): the index of every vertex in quarter turns (0: not a cone)
 /// \tparam FaceAngleMap a `WritablePropertyMap` from faces to `double`
+/// \param tm the mesh (one component)
+/// \param cone_index the prescribed index of every vertex
+/// \param face_angle receives the field's angle per face
+/// \param options `align_to_boundary` is used (the other fields are ignored: no feature alignment)
 /// \param stats if not null: what `compute_matchings_and_cones()` reports on the result (cones,
 ///        index sum, residuals), with `constrained_faces` the boundary-aligned faces and
 ///        `field_seconds` the time of the field

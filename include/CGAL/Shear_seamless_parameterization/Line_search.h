@@ -77,6 +77,13 @@ struct Line_search_result
 /// \param problem a model of `NewtonProblem` (only its `energy()` is used)
 /// \param e the energy at `y`
 /// \param slope `g^T p` (negative for a descent direction)
+/// \param y the start
+/// \param p the direction
+/// \param t0 the first step tried
+/// \param armijo the sufficient-decrease constant
+/// \param max_backtracks the largest number of trials
+/// \param max_growth the largest step the growth may reach (1: no growth)
+/// \param t_limit an upper bound of the grown step (the injective bound)
 template <class NewtonProblem>
 Line_search_result backtracking_line_search(const NewtonProblem& problem, const Eigen::VectorXd& y,
                                             const Eigen::VectorXd& p, double e, double slope, double t0,

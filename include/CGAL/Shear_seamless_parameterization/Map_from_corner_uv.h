@@ -91,6 +91,10 @@ inline std::string non_finite_uv_message(std::size_t vertex)
 ///         `y()`): `get(corner_uv, h)` is the UV of the corner at `target(h)` in `face(h)`
 ///         (as `parameterize()` writes it and `read_triangle_mesh()` reads it into `"h:input_uv"`)
 /// \tparam EdgeOnSeamMap a `WritablePropertyMap` from edges to `bool`; every edge is written
+/// \param tm the mesh
+/// \param corner_uv the UV of every face corner
+/// \param seam receives the seam edges
+/// \param tolerance corner UVs closer than this (relative to the UV bounding box diagonal) agree
 /// \param error if not null, receives `OK` or `ERROR_INVALID_START_MAP` (a UV is not finite:
 ///        then no edge is marked)
 /// \param message if not null, receives a sentence about the problem (or "Success")
@@ -189,6 +193,14 @@ struct Map_field_report
 /// \tparam FaceAngleMap a `WritablePropertyMap` from faces to `double`
 /// \tparam EdgeMatchingMap a `WritablePropertyMap` from edges to `int` (0..3)
 /// \tparam VertexIndexMap a `WritablePropertyMap` from vertices to `int`
+/// \param tm the mesh
+/// \param corner_uv the UV of every face corner
+/// \param seam the seam edges of the map
+/// \param face_angle receives the field's angle per face
+/// \param matching receives the matchings
+/// \param cone_index receives the cone indices
+/// \param report if not null, receives what was found
+/// \param message if not null, receives a sentence about the problem
 /// \param tolerance the largest misfit of a transition (and of the UVs across a non-seam edge),
 ///        relative to the diagonal of the UV bounding box
 /// \return `OK`, or `ERROR_INVALID_START_MAP` if a UV is not finite, the corner UVs disagree
@@ -358,7 +370,8 @@ struct Map_projection_report
   /// UV bounding box
   double max_wedge_residual = 0.;
   /// the translation `t` that was removed (the space pins one wedge at the origin)
-  double translation_u = 0., translation_v = 0.;
+  double translation_u = 0.;  ///< the translation removed, U
+  double translation_v = 0.;  ///< the translation removed, V
   std::size_t wedges = 0;                ///< wedges of the space
   /// wedges whose corners have different UVs (by more than the tolerance): their mean is used
   std::size_t averaged_wedges = 0;
@@ -379,6 +392,12 @@ struct Map_projection_report
 /// \tparam TriangleMesh the mesh type of `space`
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point type (see
 ///         `seams_from_corner_uv()`)
+/// \param space the seamless space (of the map's seams, field and matchings)
+/// \param tm the mesh of `space`
+/// \param corner_uv the UV of every face corner
+/// \param y receives the unknowns
+/// \param report if not null, receives the residuals
+/// \param message if not null, receives a sentence about the problem
 /// \param tolerance corners of a wedge whose UVs differ by more than this (relative to the UV
 ///        bounding box diagonal) are counted in `averaged_wedges`
 /// \return `OK`, `ERROR_INVALID_START_MAP` (a UV is not finite, or the space does not fit

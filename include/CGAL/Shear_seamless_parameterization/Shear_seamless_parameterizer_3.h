@@ -110,9 +110,13 @@ public:
   /// the energy type (`internal::Face_pipeline_energy` for `CGAL::Default`)
   typedef typename CGAL::Default::Get<Energy, internal::Face_pipeline_energy>::type Energy_type;
 
+  /// the mesh's vertex descriptor
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// the mesh's halfedge descriptor
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  /// the mesh's edge descriptor
   typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  /// the mesh's face descriptor
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
 
   /// creates it with options (and, for a user's `Energy`, the energy object)
@@ -238,6 +242,7 @@ public:
   /// \param cone_index the cone indices (for the layout check)
   /// \param y the start (locally injective); on return the optimized unknowns
   /// \param x on return the scaled UVs of the wedges (`T y`, times the scale factor)
+  /// \param report receives the statistics
   /// \return `OK`, the optimizer's error, or `ERROR_FLIPPED_FACES`
   template <class VertexIndexMap>
   Error_code optimize(const TriangleMesh& tm, const Seamless_problem<TriangleMesh>& problem, VertexIndexMap cone_index,
