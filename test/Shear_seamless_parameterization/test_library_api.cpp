@@ -525,14 +525,29 @@ TEST(Parameterizer, given_field_gives_the_computed_result_bit_for_bit)
   EXPECT_EQ(b.report.distortion.theta_stats.mean, a.report.distortion.theta_stats.mean);
   EXPECT_EQ(b.report.newton.iterations, a.report.newton.iterations);
   for(Vertex v : vertices(m)) EXPECT_EQ(get(b.cones, v), get(a.cones, v));
-  // matchings that disagree with the field are refused
+  // other matchings than the field's rounding are used as given: one more quarter turn across
+  // one edge moves one quarter turn of index from one end of the edge to the other
   Edge e = *edges(m).begin();
   for(Edge f : edges(m)) if(!is_border(f, m)) { e = f; break; }
   put(a.matchings, e, (get(a.matchings, e) + 1) % 4);
   Stage_run c(m, "c");
-  auto bad = SSP::Stage_maps<>().frame_angle_map(a.field, SSP::Map_use::Input).matching_map(a.matchings, SSP::Map_use::Input);
-  EXPECT_EQ(parameterizer.parameterize(m, c.uv, bad, &c.report), SSP::ERROR_INVALID_FIELD);
-  EXPECT_NE(c.report.message.find("matching"), std::string::npos) << c.report.message;
+  auto other = SSP::Stage_maps<>().frame_angle_map(a.field, SSP::Map_use::Input).matching_map(a.matchings, SSP::Map_use::Input)
+                                  .cone_index_map(c.cones);
+  SSP::Seamless_space<Mesh> space;
+  Eigen::VectorXd y;
+  std::string message;
+  ASSERT_EQ(parameterizer.compute_start(m, space, y, c.report, &message, other, SSP::Start_stage::Field), SSP::OK) << message;
+  EXPECT_EQ(c.report.field.index_sum, a.report.field.index_sum);
+  const Vertex s = source(halfedge(e, m), m), t = target(halfedge(e, m), m);
+  EXPECT_EQ(std::abs(get(c.cones, s) - get(a.cones, s)), 1);
+  EXPECT_EQ(get(c.cones, s) - get(a.cones, s), get(a.cones, t) - get(c.cones, t));
+  std::size_t changed = 0;
+  for(Vertex v : vertices(m)) changed += get(c.cones, v) != get(a.cones, v);
+  EXPECT_EQ(changed, 2u);
+  // the same through the public function
+  auto cones = m.add_property_map<Vertex, int>("v:from_matchings", 0).first;
+  EXPECT_EQ(SSP::compute_cone_indices(m, a.field, a.matchings, cones), SSP::OK);
+  for(Vertex v : vertices(m)) EXPECT_EQ(get(cones, v), get(c.cones, v));
   // a non-finite angle too
   put(a.field, *faces(m).begin(), std::nan(""));
   auto nan_field = SSP::Stage_maps<>().frame_angle_map(a.field, SSP::Map_use::Input);

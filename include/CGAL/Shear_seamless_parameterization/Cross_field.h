@@ -7,6 +7,7 @@
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+#include <CGAL/Shear_seamless_parameterization/internal/vertex_index.h>
 #include <CGAL/Shear_seamless_parameterization/internal/union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -366,29 +367,9 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   std::vector<int> index_of(idx.vertex_list.size(), 0);
   for(auto v : vertices(tm))
   {
-    // walk the faces around v clockwise: h_{i+1} = opposite(next(h_i)), crossing next(h_i)
     const bool on_border = static_cast<bool>(is_border(v, tm));
-    auto start = halfedge(v, tm);  // target(start) == v
-    if(on_border)
-    {
-      for(auto h : CGAL::halfedges_around_target(v, tm))
-        if(!is_border(h, tm) && is_border(opposite(h, tm), tm)) { start = h; break; }
-    }
-    else if(is_border(start, tm))
-      start = opposite(next(start, tm), tm);
-    double angle_sum = 0., eps_cw = 0.;
-    auto h = start;
-    for(;;)
-    {
-      angle_sum += geo.corner_angle[idx.h(h)];
-      const auto c = next(h, tm);
-      if(is_border(opposite(c, tm), tm)) break;
-      eps_cw += eps[idx.h(c)];
-      h = opposite(c, tm);
-      if(h == start) break;
-    }
-    const double defect = (on_border ? M_PI : 2. * M_PI) - angle_sum;
-    const double real_index = (defect - eps_cw) / quarter;  // sum of eps counterclockwise = -eps_cw
+    double real_index = 0.;
+    internal::real_vertex_index(tm, idx, geo, eps, v, real_index);
     const int index = int(std::lround(real_index));
     double& residual = on_border ? max_boundary_residual : max_residual;
     residual = (std::max)(residual, std::abs(real_index - index));
@@ -562,6 +543,68 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     statistics->matching_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return OK;
+}
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// computes the cone index of every vertex of a field given with its matchings (instead of the
+/// matchings `compute_matchings_and_cones()` rounds from the angles, e.g. matchings changed by
+/// a cone cancellation, or those of another tool): across every interior edge the angle jump
+/// `a_g - a_f - transport` minus the matching's lift (the matching plus the multiple of 4
+/// closest to the jump) is the field's turning, and the index of a vertex is its angle defect
+/// minus the turning around it, in quarter turns. Nothing is repaired or cancelled.
+/// \param tm the mesh
+/// \param face_angle the field's angle per face (as `compute_cross_field()` writes it)
+/// \param matching the period jump of every edge (0..3, as `compute_matchings_and_cones()` writes it)
+/// \param cone_index receives the indices
+/// \param statistics if not null: `cones`, `index_sum`, `max_index_residual` and
+///        `max_boundary_index_residual` are set
+/// \return `OK`, or `ERROR_INVALID_FIELD` if an angle is not finite or an index is unrealizable
+///         (interior index >= 4 or boundary index >= 2: a cone angle <= 0)
+template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class VertexIndexMap>
+Error_code compute_cone_indices(const TriangleMesh& tm, FaceAngleMap face_angle, EdgeMatchingMap matching,
+                                VertexIndexMap cone_index, Cross_field_statistics* statistics = nullptr)
+{
+  const auto vpm = get(CGAL::vertex_point, tm);
+  internal::Mesh_indexing<TriangleMesh> idx(tm);
+  internal::Face_geometry<TriangleMesh, decltype(vpm)> geo(idx, vpm);
+  const double quarter = M_PI / 2.;
+  std::vector<double> eps(idx.halfedge_list.size(), 0.);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const auto h = halfedge(e, tm), o = opposite(h, tm);
+    if(is_border(h, tm) || is_border(o, tm)) continue;
+    const double af = get(face_angle, face(h, tm)), ag = get(face_angle, face(o, tm));
+    if(!std::isfinite(af) || !std::isfinite(ag)) return ERROR_INVALID_FIELD;
+    const double d = ag - af - geo.transport[idx.h(h)];
+    const int m0 = ((int(get(matching, e)) % 4) + 4) % 4;
+    const int m = m0 + 4 * int(std::lround((d / quarter - m0) / 4.));
+    eps[idx.h(h)] = d - m * quarter;
+    eps[idx.h(o)] = -eps[idx.h(h)];
+  }
+  Cross_field_statistics st;
+  bool realizable = true;
+  for(auto v : vertices(tm))
+  {
+    double real_index = 0.;
+    internal::real_vertex_index(tm, idx, geo, eps, v, real_index);
+    const int index = int(std::lround(real_index));
+    const bool on_border = static_cast<bool>(is_border(v, tm));
+    double& residual = on_border ? st.max_boundary_index_residual : st.max_index_residual;
+    residual = (std::max)(residual, std::abs(real_index - index));
+    if(index > (on_border ? 1 : 3)) realizable = false;
+    put(cone_index, v, index);
+    st.index_sum += index;
+    if(index != 0) ++st.cones;
+  }
+  if(statistics != nullptr)
+  {
+    statistics->cones = st.cones;
+    statistics->index_sum = st.index_sum;
+    statistics->max_index_residual = st.max_index_residual;
+    statistics->max_boundary_index_residual = st.max_boundary_index_residual;
+  }
+  return realizable ? OK : ERROR_INVALID_FIELD;
 }
 
 } // namespace Shear_seamless_parameterization

@@ -13,6 +13,7 @@
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+#include <CGAL/Shear_seamless_parameterization/internal/vertex_index.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -322,32 +323,12 @@ Error_code field_from_corner_uv(const TriangleMesh& tm, CornerUVMap corner_uv, E
   for(auto v : vertices(tm))
   {
     const bool on_border = static_cast<bool>(is_border(v, tm));
-    auto start = halfedge(v, tm);
-    if(on_border)
-    {
-      for(auto h : CGAL::halfedges_around_target(v, tm))
-        if(!is_border(h, tm) && is_border(opposite(h, tm), tm)) { start = h; break; }
-    }
-    else if(is_border(start, tm))
-      start = opposite(next(start, tm), tm);
-    if(is_border(start, tm))  // an isolated vertex
+    double real_index = 0.;
+    if(!internal::real_vertex_index(tm, idx, geo, eps, v, real_index))  // an isolated vertex
     {
       put(cone_index, v, 0);
       continue;
     }
-    double angle_sum = 0., eps_cw = 0.;
-    auto h = start;
-    for(;;)
-    {
-      angle_sum += geo.corner_angle[idx.h(h)];
-      const auto c = next(h, tm);
-      if(is_border(opposite(c, tm), tm)) break;
-      eps_cw += eps[idx.h(c)];
-      h = opposite(c, tm);
-      if(h == start) break;
-    }
-    const double defect = (on_border ? M_PI : 2. * M_PI) - angle_sum;
-    const double real_index = (defect - eps_cw) / quarter;
     const int index = int(std::lround(real_index));
     double& residual = on_border ? r.max_boundary_index_residual : r.max_index_residual;
     residual = (std::max)(residual, std::abs(real_index - index));

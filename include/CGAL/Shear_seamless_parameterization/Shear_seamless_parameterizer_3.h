@@ -78,8 +78,8 @@ inline Face_pipeline_energy pipeline_energy(Regularizer r, double shear_weight)
 /// UV area = total surface area) and the distortion measures. A stage whose result is given is
 /// skipped, and inconsistent input is refused with an `Error_code` and a sentence that names
 /// the problem: cones that break Poincaré–Hopf (`ERROR_INVALID_CONES`), a field that is not
-/// finite or disagrees with given matchings or cones (`ERROR_INVALID_FIELD`,
-/// `ERROR_INVALID_CONES`), seams that do not cut the mesh into one disk through every cone
+/// finite, matchings without their field or making an unrealizable cone (`ERROR_INVALID_FIELD`),
+/// a field whose cones differ from given cones (`ERROR_INVALID_CONES`), seams that do not cut the mesh into one disk through every cone
 /// (`ERROR_INVALID_CUT`), a start map with flipped faces or non-finite UVs
 /// (`ERROR_INVALID_START_MAP`).
 ///
@@ -482,9 +482,22 @@ private:
                                   std::to_string(sharp_edges) + " sharp edges, " + std::to_string(r.field.constrained_faces) +
                                   " constrained faces" + (given_cones ? ", with the given cones" : ""));
       phase.start("matchings and cones");
-      // given cones are kept as they are (no cancellation)
-      compute_matchings_and_cones(tm, w.angles, w.matchings, w.cones, &r.field, options.cancel_adjacent_cones && !given_cones);
-      r.field_seconds += phase.end(std::to_string(r.field.cones) + " cones");
+      if(given_matchings)
+      {
+        // the caller's matchings (not the rounding of the field), and the cones they make
+        if constexpr(M::template has<M::Matchings>())
+          for(auto e : edges(tm))
+            put(w.matchings, e, ((int(get(maps.template slot<M::Matchings>().map, e)) % 4) + 4) % 4);
+        code = compute_cone_indices(tm, w.angles, w.matchings, w.cones, &r.field);
+        if(code != OK)
+        {
+          phase.end("failed");
+          return fail(code, "the given matchings make a cone of index 4 or more (2 or more on the boundary): a cone angle <= 0");
+        }
+      }
+      else  // given cones are kept as they are (no cancellation)
+        compute_matchings_and_cones(tm, w.angles, w.matchings, w.cones, &r.field, options.cancel_adjacent_cones && !given_cones);
+      r.field_seconds += phase.end(std::to_string(r.field.cones) + " cones" + (given_matchings ? " (of the given matchings)" : ""));
       if constexpr(M::template has<M::Cone_indices>())
         if(given_cones)
           for(auto v : vertices(tm))
@@ -493,16 +506,6 @@ private:
                                                    std::to_string(std::size_t(v)) + " where " +
                                                    std::to_string(int(get(maps.template slot<M::Cone_indices>().map, v))) +
                                                    " is given");
-      if constexpr(M::template has<M::Matchings>())
-        if(given_matchings)
-          for(auto e : edges(tm))
-          {
-            const int m = ((int(get(maps.template slot<M::Matchings>().map, e)) % 4) + 4) % 4;
-            if(m != get(w.matchings, e))
-              return fail(ERROR_INVALID_FIELD, "the given matching of edge " + std::to_string(std::size_t(e)) + " is " +
-                                                   std::to_string(m) + ", the given field says " +
-                                                   std::to_string(get(w.matchings, e)));
-          }
     }
 
     if(last == Start_stage::Field) return OK;

@@ -78,7 +78,8 @@ auto replace_slot(const Tuple& t, const New& n, std::index_sequence<K...>)
 /// - `cone_index_map()`: vertex -> `int`, cone indices in quarter turns (input without a
 ///   field: the smoothest field with exactly these cones is computed,
 ///   `compute_cross_field_with_cones()`);
-/// - `matching_map()`: edge -> `int`, period jumps 0..3 (input: checked against the field);
+/// - `matching_map()`: edge -> `int`, period jumps 0..3 (input, with a given field: used instead
+///   of the field's rounding; the cones follow from them, `compute_cone_indices()`);
 /// - `seam_map()`: edge -> `bool`, the cut (input: must cut the mesh into one disk through
 ///   every cone);
 /// - `start_uv_map()`: halfedge -> 2D point, the UV of the corner at `target(h)` in `face(h)`
