@@ -18,7 +18,11 @@ function(ssp_gtest name)
 endfunction()
 
 ssp_gtest(test_energies test_energies.cpp)
-ssp_gtest(test_mesh_io test_mesh_io.cpp test_rendering.cpp)
+if(TARGET SSP::Rendering)
+  ssp_gtest(test_mesh_io test_mesh_io.cpp test_rendering.cpp)
+else()  # the pictures need libpng
+  ssp_gtest(test_mesh_io test_mesh_io.cpp)
+endif()
 ssp_gtest(test_field_cut test_field_cut.cpp test_prescribed_cones.cpp)
 ssp_gtest(test_layout test_layout.cpp test_given_map.cpp test_library_api.cpp)
 
@@ -33,6 +37,10 @@ function(ssp_program_test case)
   set_tests_properties(program_${case} PROPERTIES ENVIRONMENT "${SSP_PROGRAMS_ENV}" TIMEOUT 1200 ${ARGN})
 endfunction()
 file(STRINGS test_programs.sh _ssp_cases REGEX "^case_[a-z0-9_]+\\(\\)")
+if(NOT TARGET ssp_parameterize)  # skipped without libpng
+  message(STATUS "program tests skipped: ssp_parameterize is not built (no libpng)")
+  set(_ssp_cases "")
+endif()
 foreach(line ${_ssp_cases})
   string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" c "${line}")
   if(c MATCHES "^shared_")
