@@ -1,0 +1,63 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTERNAL_VERTEX_INDEX_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTERNAL_VERTEX_INDEX_H
+
+#include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
+
+#include <CGAL/boost/graph/iterator.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+namespace internal {
+
+// The real-valued index (quarter turns) of vertex v of a field whose angle jumps across the
+// halfedges, minus their matchings, are `eps` (eps[h] = a_g - a_f - transport - m pi/2 across
+// edge(h) from face(h)): the angle defect minus the field's turning around v, walking the faces
+// clockwise (h_{i+1} = opposite(next(h_i)), crossing next(h_i)); on the boundary from the face
+// of the boundary edge ending at v to the other boundary edge. Rounding it gives the index; the
+// distance to the integer is round-off (interior) or the boundary alignment's residual.
+// Returns false (and 0) for an isolated vertex.
+template <class TriangleMesh, class Geometry>
+bool real_vertex_index(const TriangleMesh& tm, const Mesh_indexing<TriangleMesh>& idx, const Geometry& geo,
+                       const std::vector<double>& eps, typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                       double& real_index)
+{
+  const double quarter = M_PI / 2.;
+  const bool on_border = static_cast<bool>(is_border(v, tm));
+  auto start = halfedge(v, tm);  // target(start) == v
+  if(on_border)
+  {
+    for(auto h : CGAL::halfedges_around_target(v, tm))
+      if(!is_border(h, tm) && is_border(opposite(h, tm), tm)) { start = h; break; }
+  }
+  else if(is_border(start, tm))
+    start = opposite(next(start, tm), tm);
+  real_index = 0.;
+  if(is_border(start, tm)) return false;  // an isolated vertex
+  double angle_sum = 0., eps_cw = 0.;
+  auto h = start;
+  for(;;)
+  {
+    angle_sum += geo.corner_angle[idx.h(h)];
+    const auto c = next(h, tm);
+    if(is_border(opposite(c, tm), tm)) break;
+    eps_cw += eps[idx.h(c)];
+    h = opposite(c, tm);
+    if(h == start) break;
+  }
+  const double defect = (on_border ? M_PI : 2. * M_PI) - angle_sum;
+  real_index = (defect - eps_cw) / quarter;  // sum of eps counterclockwise = -eps_cw
+  return true;
+}
+
+} // namespace internal
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTERNAL_VERTEX_INDEX_H
