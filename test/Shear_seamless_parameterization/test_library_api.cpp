@@ -469,8 +469,7 @@ void expect_prescribed_cones_come_back(const std::string& file)
     EXPECT_EQ(b.report.field.cones, n);
     EXPECT_EQ(b.report.flipped_faces, 0u);
     EXPECT_LT(b.report.seam_residual, 1e-9);
-    // the same cones through the field stage alone, into an output map
-    auto got = m.add_property_map<Vertex, int>("v:got", 0).first;
+    // the same cones through the field stage alone
     SSP::Seamless_space<Mesh> space;
     Eigen::VectorXd y;
     SSP::Parameterization_report r;
@@ -478,7 +477,6 @@ void expect_prescribed_cones_come_back(const std::string& file)
     ASSERT_EQ(parameterizer.compute_start(m, space, y, r, &message, field_maps, SSP::Start_stage::Field), SSP::OK);
     // (the given map is input: the result is checked against it inside; count them)
     EXPECT_EQ(r.field.cones, n);
-    m.remove_property_map(got);
   }
 }
 
