@@ -341,8 +341,13 @@ TEST(Cross_field, lone_cone_pair_on_a_torus_is_cancelled)
     Mesh m;
     ssp_test::make_torus(m, 6., 1., 60, 12);
     Pipeline p(m, Pipeline::Field, false);
-    // the functions themselves on the points as they are (the pipeline normalizes them first:
-    // its field of this torus has its two cones elsewhere, see the layout test of this torus)
+    // the pipeline normalizes the points first: its field of this torus has its two cones
+    // elsewhere, where the shortest path between them leaves holonomy; the pair is cancelled
+    // along that path turned around a generator loop of the torus
+    EXPECT_EQ(p.field_stats.cancelled_torus_cone_pairs, 1u);
+    EXPECT_EQ(p.field_stats.cones, 0u);
+    EXPECT_EQ(p.field_stats.index_sum, 0);
+    // the functions themselves on the points as they are
     SSP::Cross_field_statistics fs;
     ASSERT_EQ(SSP::compute_cross_field(m, p.sharp, p.angle, SSP::Cross_field_options(), &fs), SSP::OK);
     ASSERT_EQ(SSP::compute_matchings_and_cones(m, p.angle, p.matching, p.cone, &fs), SSP::OK);

@@ -65,7 +65,8 @@ struct Cross_field_statistics
   /// pairs of adjacent cones of opposite signs cancelled (with `cancel_adjacent_cones`)
   std::size_t cancelled_cone_pairs = 0;
   /// closed genus-1 components whose only cones were one of index +1 and one of index -1 (a
-  /// configuration no seamless map realizes), cancelled along a shortest path between them
+  /// configuration no seamless map realizes), cancelled along a shortest path between them (turned
+  /// around the torus's generator loops when that path leaves the field with holonomy)
   std::size_t cancelled_torus_cone_pairs = 0;
   double matching_seconds = 0.;       ///< time of matchings and cones
 };
@@ -500,27 +501,92 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
       std::reverse(path.begin(), path.end());
       for(auto h : path) move_quarter_turn(h, idx.v(source(h, tm)), idx.v(target(h, tm)));
       // trivial holonomy: the combing r_g = r_f - m across every edge of the component is consistent
-      std::vector<int> comb(idx.face_list.size(), -1);
-      bool consistent = true;
-      for(std::size_t start = 0; start < idx.face_list.size() && consistent; ++start)
-      {
-        if(comb[start] >= 0 || component.find(idx.v(target(halfedge(idx.face_list[start], tm), tm))) != c) continue;
-        comb[start] = 0;
-        std::vector<std::size_t> stack(1, start);
-        while(!stack.empty() && consistent)
+      auto trivial_holonomy = [&]() {
+        std::vector<int> comb(idx.face_list.size(), -1);
+        for(std::size_t start = 0; start < idx.face_list.size(); ++start)
         {
-          const std::size_t fi = stack.back();
-          stack.pop_back();
-          for(auto h : CGAL::halfedges_around_face(halfedge(idx.face_list[fi], tm), tm))
+          if(comb[start] >= 0 || component.find(idx.v(target(halfedge(idx.face_list[start], tm), tm))) != c) continue;
+          comb[start] = 0;
+          std::vector<std::size_t> stack(1, start);
+          while(!stack.empty())
           {
-            const std::size_t gi = idx.f(face(opposite(h, tm), tm));
-            const int r = (((comb[fi] - m[idx.h(h)]) % 4) + 4) % 4;
-            if(comb[gi] < 0) { comb[gi] = r; stack.push_back(gi); }
-            else if(comb[gi] != r) { consistent = false; break; }
+            const std::size_t fi = stack.back();
+            stack.pop_back();
+            for(auto h : CGAL::halfedges_around_face(halfedge(idx.face_list[fi], tm), tm))
+            {
+              const std::size_t gi = idx.f(face(opposite(h, tm), tm));
+              const int r = (((comb[fi] - m[idx.h(h)]) % 4) + 4) % 4;
+              if(comb[gi] < 0) { comb[gi] = r; stack.push_back(gi); }
+              else if(comb[gi] != r) return false;
+            }
           }
         }
+        return true;
+      };
+      if(trivial_holonomy()) { ++torus_pairs; continue; }
+      // The shortest path leaves holonomy: another path between the cones, in another homology
+      // class, may not. Paths differ by closed loops, and moving n quarter turns around a
+      // closed edge loop changes no index but the holonomy of every dual loop that crosses it
+      // by n times the crossing number. So try the shortest path plus n1 L1 + n2 L2 (n1, n2
+      // in -1..2), L1 and L2 the two loops of a tree-cotree decomposition (the homology basis
+      // of the torus): 15 more combings at most.
+      std::vector<std::vector<halfedge_descriptor>> loops;
+      {
+        // primal BFS tree from `from`, then a dual spanning tree of the edges not in it; the
+        // edges in neither close the generator loops
+        std::vector<halfedge_descriptor> parent(nv, boost::graph_traits<TriangleMesh>::null_halfedge());  // parent(v) -> v
+        std::vector<char> seen(nv, 0), in_tree(idx.edge_list.size(), 0);
+        std::vector<std::size_t> bfs(1, from);
+        seen[from] = 1;
+        for(std::size_t k = 0; k < bfs.size(); ++k)
+          for(auto h : CGAL::halfedges_around_source(idx.vertex_list[bfs[k]], tm))
+          {
+            const std::size_t wi = idx.v(target(h, tm));
+            if(seen[wi]) continue;
+            seen[wi] = 1;
+            parent[wi] = h;
+            in_tree[idx.e(edge(h, tm))] = 1;
+            bfs.push_back(wi);
+          }
+        internal::Union_find dual(idx.face_list.size());
+        for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+        {
+          const auto h = halfedge(idx.edge_list[ei], tm);
+          if(in_tree[ei] || component.find(idx.v(source(h, tm))) != c) continue;
+          if(dual.unite(idx.f(face(h, tm)), idx.f(face(opposite(h, tm), tm)))) continue;
+          // loop: h (u -> v), then v up to the root, then the root down to u
+          std::vector<halfedge_descriptor> loop(1, h);
+          std::vector<halfedge_descriptor> up_v, up_u;
+          for(std::size_t x = idx.v(target(h, tm)); x != from; x = idx.v(source(parent[x], tm))) up_v.push_back(opposite(parent[x], tm));
+          for(std::size_t x = idx.v(source(h, tm)); x != from; x = idx.v(source(parent[x], tm))) up_u.push_back(parent[x]);
+          loop.insert(loop.end(), up_v.begin(), up_v.end());
+          loop.insert(loop.end(), up_u.rbegin(), up_u.rend());
+          loops.push_back(loop);
+        }
       }
-      if(consistent) { ++torus_pairs; continue; }
+      // n quarter turns around a loop (n < 0: the other way); n in -1..2 (the holonomy is taken
+      // mod 4, and |n| <= 2 keeps every angle jump within two quarter turns of the field's)
+      auto turn_around = [&](const std::vector<halfedge_descriptor>& loop, int n) {
+        for(int k = 0; k < std::abs(n); ++k)
+          for(auto h : loop)
+          {
+            if(n > 0) move_quarter_turn(h, idx.v(source(h, tm)), idx.v(target(h, tm)));
+            else move_quarter_turn(opposite(h, tm), idx.v(target(h, tm)), idx.v(source(h, tm)));
+          }
+      };
+      bool found = false;
+      if(loops.size() == 2)
+        for(int n1 = -1; n1 <= 2 && !found; ++n1)
+          for(int n2 = -1; n2 <= 2 && !found; ++n2)
+          {
+            if(n1 == 0 && n2 == 0) continue;
+            turn_around(loops[0], n1);
+            turn_around(loops[1], n2);
+            if(trivial_holonomy()) { found = true; break; }
+            turn_around(loops[1], -n2);
+            turn_around(loops[0], -n1);
+          }
+      if(found) { ++torus_pairs; continue; }
       for(auto it = path.rbegin(); it != path.rend(); ++it)  // undo
         move_quarter_turn(opposite(*it, tm), idx.v(target(*it, tm)), idx.v(source(*it, tm)));
     }
