@@ -9,6 +9,10 @@
 //   benchmark_tables [MESH ...] [--large] [--max-faces N] [--configs iso,iso+shear,...]
 //                    [--max-iterations N] [--markdown F.md] [--json F.json] [--csv F.csv]
 //                    [--pictures DIR] [--image-size N]
+//                    [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
+//                    [--energy-tolerance T] [--gradient-tolerance T] [--free-scale] [--history]
+// (the projection, growth, tolerances and --free-scale set Newton_options, for before/after
+// runs of the optimizer; --history prints every Newton iteration)
 //
 // Default: every manifold mesh of ../shared/data/meshes with at most 40,000 faces (--large: all).
 
@@ -66,6 +70,8 @@ struct Row
   int iterations = 0;
   double theta = 0., tau = 0., k = 0., xi = 0., hessian = 0., solve = 0., line_search = 0., total = 0., init = 0.;
   double seam_residual = 0.;
+  double initial_energy = 0., final_energy = 0.;       // normalized units: comparable across runs of a mesh
+  double field = 0., cut = 0., space = 0., layout = 0.;  // the parts of init
   std::string stop;
 };
 
@@ -140,6 +146,8 @@ int main(int argc, char** argv)
   std::string md_file, json_file, csv_file, picture_dir;
   std::size_t max_faces = 40000;
   int max_iterations = 100, image_size = 600;
+  SSP::Newton_options newton = SSP::Parameterization_options().newton;
+  bool history = false;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -155,6 +163,21 @@ int main(int argc, char** argv)
     else if(a == "--csv") csv_file = value();
     else if(a == "--pictures") picture_dir = value();
     else if(a == "--image-size") image_size = std::atoi(value().c_str());
+    else if(a == "--projection")
+    {
+      const std::string v = value();
+      if(v == "clamp") newton.projection = SSP::Hessian_projection::Clamp;
+      else if(v == "absolute") newton.projection = SSP::Hessian_projection::Absolute;
+      else if(v == "adaptive") newton.projection = SSP::Hessian_projection::Adaptive;
+      else if(v == "exact") newton.projection = SSP::Hessian_projection::Exact_when_definite;
+      else if(v == "pcg") newton.projection = SSP::Hessian_projection::Preconditioned_exact;
+      else { std::cerr << "error: unknown projection " << v << "\n"; return EXIT_FAILURE; }
+    }
+    else if(a == "--history") history = true;
+    else if(a == "--free-scale") newton.fix_scale = false;
+    else if(a == "--max-step-growth") newton.max_step_growth = std::atof(value().c_str());
+    else if(a == "--energy-tolerance") newton.energy_tolerance = std::atof(value().c_str());
+    else if(a == "--gradient-tolerance") newton.gradient_tolerance = std::atof(value().c_str());
     else if(a == "--configs")
     {
       configurations.clear();
@@ -170,7 +193,9 @@ int main(int argc, char** argv)
     else if(a == "-h" || a == "--help")
     {
       std::cout << "usage: benchmark_tables [MESH ...] [--large] [--max-faces N] [--configs iso,iso+shear,mips,mips+shear,smooth+shear]\n"
-                   "                        [--max-iterations N] [--markdown F.md] [--json F.json] [--csv F.csv] [--pictures DIR] [--image-size N]\n";
+                   "                        [--max-iterations N] [--markdown F.md] [--json F.json] [--csv F.csv] [--pictures DIR] [--image-size N]\n"
+                   "                        [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G] [--energy-tolerance T]\n"
+                   "                        [--gradient-tolerance T] [--free-scale] [--history]\n";
       return EXIT_SUCCESS;
     }
     else meshes.push_back(a);
@@ -199,12 +224,17 @@ int main(int argc, char** argv)
       continue;
     }
     SSP::Parameterization_options options;
+    options.newton = newton;
     options.newton.max_iterations = max_iterations;
     SSP::Parameterization_report start;
     SSP::Seamless_space<Mesh> space;
     Eigen::VectorXd y0;
     const SSP::Error_code code = SSP::compute_seamless_start(m, options, space, y0, start, &message);
     base.init = start.field_seconds + start.cut_seconds + start.space_seconds + start.layout_seconds;
+    base.field = start.field_seconds;
+    base.cut = start.cut_seconds;
+    base.space = start.space_seconds;
+    base.layout = start.layout_seconds;
     base.cones = start.field.cones;
     if(code != SSP::OK)
     {
@@ -247,17 +277,26 @@ int main(int argc, char** argv)
       r.seam_residual = rep.seam_residual;
       r.iterations = rep.newton.iterations;
       r.stop = rep.newton.stop_reason;
+      r.initial_energy = rep.newton.initial_energy;
+      r.final_energy = rep.newton.final_energy;
       const SSP::Newton_iteration_times mean = rep.newton_timings.mean();
       r.hessian = mean.hessian_seconds;
       r.solve = mean.solve_seconds;
       r.line_search = mean.line_search_seconds;
       r.total = rep.optimization_seconds;
       rows.push_back(r);
+      if(history)  // one line per Newton iteration, to see how it converged
+        for(const SSP::Newton_iteration& h : rep.newton.history)
+          std::cerr << "  " << c.name << " it " << h.iteration << ": E " << std::setprecision(12) << h.energy << std::setprecision(4)
+                    << " |g| " << h.gradient_norm << " step " << h.step << " max_step " << h.max_step << " decrement "
+                    << h.newton_decrement << " ratio " << h.model_ratio << (h.exact_hessian ? " exact" : (h.exact_hessian_tried ? " exact-failed" : ""))
+                    << (h.absolute_projection ? " abs" : "") << (h.cg_iterations ? " cg " + std::to_string(h.cg_iterations) : "") << "\n";
       results[c.name] = x;
       distortions[c.name] = rep.distortion;
       std::cerr << r.model << " (" << r.faces << " faces, " << r.cones << " cones, init " << fixed(r.init, 2) << " s) "
                 << c.name << ": theta " << fixed(r.theta, 2) << " tau " << fixed(r.tau, 3) << " k " << fixed(r.k, 3) << ", "
-                << r.iterations << " its (" << r.stop << "), " << fixed(r.total, 2) << " s, flipped " << r.flipped << "\n";
+                << r.iterations << " its (" << r.stop << "), E " << json_number(r.final_energy) << ", " << fixed(r.total, 2)
+                << " s, flipped " << r.flipped << "\n";
     }
     // pictures: E_reg alone vs lambda E_shear + E_reg, same view and checker size, per table
     if(!picture_dir.empty())
@@ -300,7 +339,8 @@ int main(int argc, char** argv)
   std::ostringstream js, csv;
   js << "[";
   csv << "model,faces,cones,table,configuration,status,theta,tau,k,xi,iterations,stop,hessian_seconds_per_iteration,"
-         "solve_seconds_per_iteration,line_search_seconds_per_iteration,optimization_seconds,init_seconds,flipped_faces,seam_residual\n";
+         "solve_seconds_per_iteration,line_search_seconds_per_iteration,optimization_seconds,init_seconds,flipped_faces,seam_residual,"
+         "initial_energy,final_energy,field_seconds,cut_seconds,space_seconds,layout_seconds\n";
   for(std::size_t i = 0; i < rows.size(); ++i)
   {
     const Row& r = rows[i];
@@ -311,12 +351,16 @@ int main(int argc, char** argv)
        << "\", \"hessian_seconds_per_iteration\": " << json_number(r.hessian) << ", \"solve_seconds_per_iteration\": "
        << json_number(r.solve) << ", \"line_search_seconds_per_iteration\": " << json_number(r.line_search)
        << ", \"optimization_seconds\": " << json_number(r.total) << ", \"init_seconds\": " << json_number(r.init)
-       << ", \"flipped_faces\": " << r.flipped << ", \"seam_residual\": " << json_number(r.seam_residual) << "}";
+       << ", \"flipped_faces\": " << r.flipped << ", \"seam_residual\": " << json_number(r.seam_residual)
+       << ", \"initial_energy\": " << json_number(r.initial_energy) << ", \"final_energy\": " << json_number(r.final_energy)
+       << ", \"field_seconds\": " << json_number(r.field) << ", \"cut_seconds\": " << json_number(r.cut)
+       << ", \"space_seconds\": " << json_number(r.space) << ", \"layout_seconds\": " << json_number(r.layout) << "}";
     csv << r.model << "," << r.faces << "," << r.cones << "," << r.table << "," << r.configuration << "," << r.status << ","
         << json_number(r.theta) << "," << json_number(r.tau) << "," << json_number(r.k) << "," << json_number(r.xi) << ","
         << r.iterations << "," << r.stop << "," << json_number(r.hessian) << "," << json_number(r.solve) << ","
         << json_number(r.line_search) << "," << json_number(r.total) << "," << json_number(r.init) << "," << r.flipped << ","
-        << json_number(r.seam_residual) << "\n";
+        << json_number(r.seam_residual) << "," << std::setprecision(12) << r.initial_energy << "," << r.final_energy << ","
+        << json_number(r.field) << "," << json_number(r.cut) << "," << json_number(r.space) << "," << json_number(r.layout) << "\n";
   }
   js << "]\n";
   bool ok = true;

@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/distortion.h>
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -19,6 +20,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <memory>
 #include <random>
 
 namespace SSP = CGAL::Shear_seamless_parameterization;
@@ -700,7 +703,8 @@ TEST(Hessian_projection, options_change_the_iterates_not_the_minimum)
   }
   struct Variant { SSP::Hessian_projection mode; double growth; };
   for(const Variant v : {Variant{SSP::Hessian_projection::Absolute, 1.}, Variant{SSP::Hessian_projection::Adaptive, 1.},
-                         Variant{SSP::Hessian_projection::Exact_when_definite, 1.}, Variant{SSP::Hessian_projection::Clamp, 16.}})
+                         Variant{SSP::Hessian_projection::Exact_when_definite, 1.}, Variant{SSP::Hessian_projection::Clamp, 16.},
+                         Variant{SSP::Hessian_projection::Preconditioned_exact, 1.}})
   {
     const SSP::Newton_report r = run(v.mode, v.growth);
     ASSERT_EQ(r.code, SSP::OK);
@@ -717,6 +721,8 @@ TEST(Hessian_projection, options_change_the_iterates_not_the_minimum)
     {
       any_absolute = any_absolute || it.absolute_projection;
       any_exact = any_exact || it.exact_hessian;
+      if(it.exact_hessian && v.mode == SSP::Hessian_projection::Exact_when_definite) EXPECT_TRUE(it.exact_hessian_tried);
+      if(v.mode != SSP::Hessian_projection::Exact_when_definite) EXPECT_FALSE(it.exact_hessian_tried);
       any_long = any_long || it.step > 1.;
     }
     if(v.mode == SSP::Hessian_projection::Absolute)
@@ -725,7 +731,242 @@ TEST(Hessian_projection, options_change_the_iterates_not_the_minimum)
     }
     if(v.mode == SSP::Hessian_projection::Adaptive) EXPECT_TRUE(r.history.front().absolute_projection);
     if(v.mode == SSP::Hessian_projection::Exact_when_definite) EXPECT_FALSE(any_absolute);
-    if(v.mode != SSP::Hessian_projection::Exact_when_definite) EXPECT_FALSE(any_exact);
+    if(v.mode != SSP::Hessian_projection::Exact_when_definite && v.mode != SSP::Hessian_projection::Preconditioned_exact)
+      EXPECT_FALSE(any_exact);
     if(v.growth == 1.) EXPECT_FALSE(any_long);
   }
+}
+
+// Scale invariance of a combination: every term of nonzero weight must be invariant.
+TEST(Weighted_sum, scale_invariance_follows_the_weights)
+{
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy, SSP::MIPS_energy> Sum;
+  EXPECT_FALSE(Sum({10., 1., 0.}).scale_invariant());  // iso + shear: SD fixes the scale
+  EXPECT_TRUE(Sum({10., 0., 1.}).scale_invariant());   // MIPS + shear
+  EXPECT_TRUE(Sum({1., 0., 0.}).scale_invariant());
+  EXPECT_FALSE(Sum({0., 1., 0.}).scale_invariant());
+  EXPECT_TRUE(SSP::internal::is_scale_invariant_energy(SSP::Shear_energy()));
+  EXPECT_FALSE(SSP::internal::is_scale_invariant_energy(SSP::Symmetric_Dirichlet_energy()));
+  struct No_declaration {};  // an energy that does not say: taken as not invariant
+  EXPECT_FALSE(SSP::internal::is_scale_invariant_energy(No_declaration()));
+  // the property is true: E(s J) = E(J) for the invariant sum, not for the other
+  const Eigen::Matrix2d J = (Eigen::Matrix2d() << 1.3, 0.4, -0.2, 0.9).finished();
+  const Sum mips_shear({10., 0., 1.}), iso_shear({10., 1., 0.});
+  EXPECT_NEAR(mips_shear.evaluate_face(3. * J, mips_shear.element_data(SSP::Face_context()), nullptr, nullptr),
+              mips_shear.evaluate_face(J, mips_shear.element_data(SSP::Face_context()), nullptr, nullptr), 1e-12);
+  EXPECT_GT(std::abs(iso_shear.evaluate_face(3. * J, iso_shear.element_data(SSP::Face_context()), nullptr, nullptr) -
+                     iso_shear.evaluate_face(J, iso_shear.element_data(SSP::Face_context()), nullptr, nullptr)), 1.);
+}
+
+namespace {
+
+typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3> Convergence_mesh;
+
+// a seamless start (field, cut, space, initial layout of the pipeline) of a mesh file
+struct Convergence_start
+{
+  Convergence_mesh m;
+  SSP::Seamless_space<Convergence_mesh> space;
+  Eigen::VectorXd y0;
+  std::unique_ptr<SSP::Seamless_problem<Convergence_mesh>> problem;
+  bool build(const std::string& file)
+  {
+    std::string message;
+    if(SSP::read_triangle_mesh(file, m, &message) != SSP::OK) { ADD_FAILURE() << file << ": " << message; return false; }
+    SSP::Parameterization_options options;
+    SSP::Parameterization_report start;
+    if(SSP::compute_seamless_start(m, options, space, y0, start, &message) != SSP::OK) { ADD_FAILURE() << message; return false; }
+    problem = std::make_unique<SSP::Seamless_problem<Convergence_mesh>>(m, space);
+    return true;
+  }
+};
+
+// stops a run once its energy is at most `target`, remembering the iteration
+struct Target_visitor : SSP::Newton_visitor
+{
+  double target;
+  int reached = -1;
+  explicit Target_visitor(double t) : target(t) {}
+  bool iteration_done(const SSP::Newton_iteration& it, const SSP::Newton_iteration_times&)
+  {
+    if(it.energy <= target && reached < 0) reached = it.iteration;
+    return reached < 0;
+  }
+};
+
+} // namespace
+
+// The optimizer's property the issue asks for: from the pipeline's start, the pipeline's Newton
+// options reach the minimum's energy E_min (1 + 1e-6) within a fixed number of iterations, on
+// two real meshes (iso + shear and MIPS + shear). E_min is the lower of two long runs
+// (projected Newton with clamped eigenvalues, 150 iterations, and the pipeline's options to a
+// gradient 1e-10 of the first). Projected Newton with clamping alone needs several times more.
+TEST(Newton_convergence, pipeline_options_reach_the_minimum_within_25_iterations)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  struct Case { const char* file; SSP::Regularizer regularizer; };
+  for(const Case c : {Case{"elephant.off", SSP::Regularizer::Symmetric_Dirichlet}, Case{"fandisk.off", SSP::Regularizer::MIPS}})
+  {
+    SCOPED_TRACE(c.file);
+    Convergence_start s;
+    ASSERT_TRUE(s.build(std::string(SSP_DEMO_MESH_DIR) + "/" + c.file));
+    const Energy E = SSP::internal::pipeline_energy(c.regularizer, 10.);
+    const SSP::Newton_options pipeline = SSP::Parameterization_options().newton;
+    auto run = [&](SSP::Newton_options o, auto&& visitor, Eigen::VectorXd& y) {
+      SSP::Newton_optimizer<Energy> newton(o);
+      y = s.y0;
+      return newton.minimize(*s.problem, E, y, visitor);
+    };
+    auto long_run = [](SSP::Newton_options o) {
+      o.max_iterations = 150;
+      o.gradient_tolerance = 1e-10;
+      o.energy_tolerance = 0.;
+      o.step_tolerance = 0.;
+      return o;
+    };
+    SSP::Newton_options clamp = long_run(SSP::Newton_options());
+    clamp.projection = SSP::Hessian_projection::Clamp;
+    clamp.max_step_growth = 1.;
+    Eigen::VectorXd y;
+    const SSP::Newton_report clamp_long = run(clamp, SSP::Newton_visitor(), y);
+    const SSP::Newton_report exact_long = run(long_run(pipeline), SSP::Newton_visitor(), y);
+    ASSERT_EQ(clamp_long.code, SSP::OK);
+    ASSERT_EQ(exact_long.code, SSP::OK);
+    const double e_min = (std::min)(clamp_long.final_energy, exact_long.final_energy);
+    // both long runs find the same minimum
+    EXPECT_NEAR(clamp_long.final_energy, exact_long.final_energy, 1e-6 * e_min);
+    const double target = e_min * (1. + 1e-6);
+    // the pipeline's options: at the target within 25 iterations
+    SSP::Newton_options to_target = long_run(pipeline);
+    Target_visitor fast(target);
+    run(to_target, fast, y);
+    EXPECT_GT(fast.reached, 0);
+    EXPECT_LE(fast.reached, 25);
+    EXPECT_EQ(SSP::count_flipped_faces(*s.problem, s.problem->x(y)), 0u);
+    // with their own stopping rule they stop within 25 iterations, close to the minimum
+    const SSP::Newton_report stopped = run(pipeline, SSP::Newton_visitor(), y);
+    EXPECT_LE(stopped.iterations, 25);
+    EXPECT_LE(stopped.final_energy, e_min * (1. + 1e-5));
+    // projected Newton with clamped eigenvalues: later (what the pipeline's defaults change)
+    Target_visitor slow(target);
+    for(const SSP::Newton_iteration& it : clamp_long.history) slow.iteration_done(it, SSP::Newton_iteration_times());
+    EXPECT_TRUE(slow.reached < 0 || slow.reached > fast.reached) << slow.reached << " vs " << fast.reached;
+    std::cout << c.file << ": E_min " << e_min << "; to E_min (1 + 1e-6): " << fast.reached << " iterations (clamped: "
+              << slow.reached << "); stopped after " << stopped.iterations << " (" << stopped.stop_reason << ")\n";
+  }
+}
+
+// Newton_options::fix_scale: for a scale-invariant energy (MIPS + shear) the largest unknown
+// stays fixed (the scale is fixed); without it the scale drifts; an energy that is not scale
+// invariant (iso + shear) pins nothing.
+TEST(Newton_convergence, fix_scale_pins_the_largest_unknown_of_a_scale_invariant_energy)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  Convergence_mesh m;
+  ssp_test::make_torus(m, 3., 1., 48, 16);
+  SSP::Parameterization_options options;
+  SSP::Parameterization_report start;
+  SSP::Seamless_space<Convergence_mesh> space;
+  Eigen::VectorXd y0;
+  std::string message;
+  ASSERT_EQ(SSP::compute_seamless_start(m, options, space, y0, start, &message), SSP::OK) << message;
+  const SSP::Seamless_problem<Convergence_mesh> problem(m, space);
+  Eigen::Index k = 0;
+  y0.cwiseAbs().maxCoeff(&k);
+  auto run = [&](SSP::Regularizer r, bool fix, Eigen::VectorXd& y) {
+    SSP::Newton_options o = options.newton;
+    o.max_iterations = 30;
+    o.fix_scale = fix;
+    SSP::Newton_optimizer<Energy> newton(o);
+    y = y0;
+    return newton.minimize(problem, SSP::internal::pipeline_energy(r, 10.), y);
+  };
+  Eigen::VectorXd y_fixed, y_free, y_iso;
+  const SSP::Newton_report fixed = run(SSP::Regularizer::MIPS, true, y_fixed);
+  const SSP::Newton_report free = run(SSP::Regularizer::MIPS, false, y_free);
+  const SSP::Newton_report iso = run(SSP::Regularizer::Symmetric_Dirichlet, true, y_iso);
+  ASSERT_EQ(fixed.code, SSP::OK);
+  ASSERT_EQ(free.code, SSP::OK);
+  ASSERT_EQ(iso.code, SSP::OK);
+  EXPECT_EQ(fixed.pinned_unknown, k);
+  EXPECT_EQ(y_fixed[k], y0[k]);  // bit for bit
+  EXPECT_EQ(free.pinned_unknown, -1);
+  EXPECT_NE(y_free[k], y0[k]);
+  EXPECT_EQ(iso.pinned_unknown, -1);
+  // the same shape: the two MIPS + shear results differ by a scale only (same energy)
+  EXPECT_NEAR(fixed.final_energy, free.final_energy, 1e-5 * fixed.final_energy);
+  // with the scale fixed the exact Hessian is used (positive definite near the minimum)
+  bool exact = false;
+  for(const SSP::Newton_iteration& it : fixed.history) exact = exact || it.exact_hessian;
+  EXPECT_TRUE(exact);
+  EXPECT_LE(fixed.iterations, free.iterations);
+}
+
+// Hessian_projection::Preconditioned_exact and its two options: with 0 CG iterations it is
+// projected Newton with clamping, iterate for iterate; CG steps make it reach the same minimum
+// in fewer iterations; a tighter forcing term spends more CG iterations per Newton iteration.
+TEST(Newton_convergence, preconditioned_exact_options)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  Convergence_mesh m;
+  ssp_test::make_torus(m, 3., 1., 48, 16);
+  SSP::Parameterization_options options;
+  SSP::Parameterization_report start;
+  SSP::Seamless_space<Convergence_mesh> space;
+  Eigen::VectorXd y0;
+  std::string message;
+  ASSERT_EQ(SSP::compute_seamless_start(m, options, space, y0, start, &message), SSP::OK) << message;
+  const SSP::Seamless_problem<Convergence_mesh> problem(m, space);
+  const Energy E = SSP::internal::pipeline_energy(SSP::Regularizer::Symmetric_Dirichlet, 10.);
+  auto run = [&](SSP::Hessian_projection mode, int cg_iterations, double forcing) {
+    SSP::Newton_options o;
+    o.max_iterations = 100;
+    o.gradient_tolerance = 1e-9;
+    o.energy_tolerance = 0.;
+    o.step_tolerance = 0.;
+    o.projection = mode;
+    o.cg_max_iterations = cg_iterations;
+    o.cg_forcing = forcing;
+    SSP::Newton_optimizer<Energy> newton(o);
+    Eigen::VectorXd y = y0;
+    return newton.minimize(problem, E, y);
+  };
+  const SSP::Newton_report clamp = run(SSP::Hessian_projection::Clamp, 20, 0.1);
+  const SSP::Newton_report no_cg = run(SSP::Hessian_projection::Preconditioned_exact, 0, 0.1);
+  const SSP::Newton_report cg = run(SSP::Hessian_projection::Preconditioned_exact, 20, 0.1);
+  const SSP::Newton_report tight = run(SSP::Hessian_projection::Preconditioned_exact, 20, 1e-4);
+  for(const SSP::Newton_report* r : {&clamp, &no_cg, &cg, &tight}) ASSERT_EQ(r->code, SSP::OK);
+  ASSERT_EQ(no_cg.history.size(), clamp.history.size());
+  for(std::size_t k = 0; k < clamp.history.size(); ++k)
+  {
+    EXPECT_EQ(no_cg.history[k].energy, clamp.history[k].energy);
+    EXPECT_EQ(no_cg.history[k].cg_iterations, 0);
+  }
+  EXPECT_NEAR(cg.final_energy, clamp.final_energy, 1e-7 * clamp.final_energy);
+  EXPECT_LT(cg.iterations, clamp.iterations);
+  auto cg_per_newton = [](const SSP::Newton_report& r) {
+    double n = 0.;
+    for(const SSP::Newton_iteration& it : r.history) n += it.cg_iterations;
+    return n / double(r.history.size());
+  };
+  EXPECT_GT(cg_per_newton(cg), 0.);
+  EXPECT_GT(cg_per_newton(tight), cg_per_newton(cg));
+  bool exact = false;
+  for(const SSP::Newton_iteration& it : cg.history) exact = exact || it.exact_hessian;
+  EXPECT_TRUE(exact);  // some directions are the exact Newton step (to the forcing term)
+  std::cout << "torus iso+shear: clamp " << clamp.iterations << " iterations, CG " << cg.iterations << " ("
+            << cg_per_newton(cg) << " CG per Newton), forcing 1e-4 " << tight.iterations << " (" << cg_per_newton(tight) << ")\n";
+}
+
+// the pipeline's Newton defaults (what Parameterization_options changes)
+TEST(Newton_convergence, pipeline_defaults)
+{
+  const SSP::Parameterization_options o;
+  EXPECT_EQ(o.newton.projection, SSP::Hessian_projection::Preconditioned_exact);
+  EXPECT_EQ(o.newton.max_step_growth, 16.);
+  EXPECT_EQ(o.newton.energy_tolerance, 1e-6);
+  EXPECT_TRUE(o.newton.fix_scale);
+  const SSP::Newton_options n;  // the optimizer's own: projected Newton as in the paper
+  EXPECT_EQ(n.projection, SSP::Hessian_projection::Clamp);
+  EXPECT_EQ(n.max_step_growth, 1.);
 }

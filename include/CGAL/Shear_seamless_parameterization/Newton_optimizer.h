@@ -102,6 +102,55 @@ private:
   std::vector<int> m_outer, m_inner;
 };
 
+// Keeps one unknown of the Newton system fixed: its gradient entry and the off-diagonal
+// entries of its row and column are zeroed in place (the pattern, and so the solver's analysis,
+// stays), so the direction's entry is 0. A scale-invariant energy is constant along the ray
+// through `y`; fixing the largest |y_k| picks one point per ray, and the exact Hessian of the
+// restricted problem is nonsingular at a minimum, where the full one is not (H y = -g = 0).
+class Pinned_unknown
+{
+public:
+  typedef Eigen::SparseMatrix<double> Matrix;
+  void set(Eigen::Index k) { m_k = k; m_positions.clear(); m_diagonal = -1; }
+  Eigen::Index index() const { return m_k; }
+  bool active() const { return m_k >= 0; }
+  void apply(Matrix& H, Eigen::VectorXd& g)
+  {
+    if(m_k < 0) return;
+    if(m_positions.empty() || m_nonzeros != H.nonZeros()) locate(H);
+    double* values = H.valuePtr();
+    for(Eigen::Index q : m_positions) values[q] = 0.;
+    if(m_diagonal >= 0 && !(values[m_diagonal] > 0.)) values[m_diagonal] = 1.;
+    g[m_k] = 0.;
+  }
+
+private:
+  void locate(const Matrix& H)
+  {
+    m_positions.clear();
+    m_diagonal = -1;
+    m_nonzeros = H.nonZeros();
+    const auto* outer = H.outerIndexPtr();
+    const auto* inner = H.innerIndexPtr();
+    for(Eigen::Index j = 0; j < H.outerSize(); ++j)
+      for(auto q = outer[j]; q < outer[j + 1]; ++q)
+        if(j == m_k || inner[q] == m_k)
+        {
+          if(j == m_k && inner[q] == m_k) m_diagonal = q;
+          else m_positions.push_back(q);
+        }
+  }
+
+  Eigen::Index m_k = -1, m_diagonal = -1, m_nonzeros = -1;
+  std::vector<Eigen::Index> m_positions;
+};
+
+// whether a NewtonProblem tells that its energy is scale invariant (an optional member)
+template <class P, class = void>
+struct has_scale_invariance : std::false_type {};
+template <class P>
+struct has_scale_invariance<P, std::void_t<decltype(std::declval<const P&>().scale_invariant())>> : std::true_type {};
+
 // a visitor that forwards to a callback (the Callback overloads of minimize())
 struct Callback_visitor : Newton_visitor
 {
@@ -120,7 +169,9 @@ struct Newton_options
   /// stop when `|grad E| <= tol * |grad E_0|` (relative to the gradient at the start, so that
   /// the rule does not depend on the units of the mesh: the gradient in `y` scales like 1/length)
   double gradient_tolerance = 1e-6;
-  double energy_tolerance = 1e-9;      ///< stop when the energy decrease is at most `tol * |E|`
+  /// stop when the energy decrease is at most `tol * |E|` and so is the decrease the quadratic
+  /// model predicts for the full step (half the Newton decrement)
+  double energy_tolerance = 1e-9;
   double step_tolerance = 1e-9;        ///< stop when the UV change is at most `tol * |x|`
   bool foldover_free = true;           ///< restrict steps so no face's `det J` reaches 0
   double injective_step_fraction = 0.9;  ///< start the line search at this fraction of the injective bound
@@ -141,6 +192,19 @@ struct Newton_options
   /// bound). The projection adds curvature along directions where the true energy is nearly
   /// flat; there the full projected-Newton step is much too short. 1 (the default): off
   double max_step_growth = 1.;
+  /// for a scale-invariant problem (the optional `NewtonProblem::scale_invariant()` returns
+  /// true, e.g. MIPS + shear or smoothness + shear): keep the unknown of largest magnitude
+  /// fixed, which fixes the map's scale. Such an energy is constant along the ray through
+  /// `y`, so its Hessian is singular there at the minimum: with the scale free, the Newton step
+  /// drifts along the ray and the exact Hessian is never positive definite
+  bool fix_scale = true;
+  /// with `Hessian_projection::Preconditioned_exact`: at most this many conjugate-gradient
+  /// iterations per Newton iteration
+  int cg_max_iterations = 20;
+  /// with `Hessian_projection::Preconditioned_exact`: the conjugate gradients stop at a residual
+  /// `|r| <= min(cg_forcing, sqrt(|g| / |g0|)) |g|` (superlinear convergence, Eisenstat and
+  /// Walker 1996)
+  double cg_forcing = 0.1;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -163,6 +227,11 @@ struct Newton_iteration
   bool absolute_projection = false;
   /// whether the step used the exact (unprojected, positive definite) Hessian
   bool exact_hessian = false;
+  /// whether the exact Hessian was tried (`Hessian_projection::Exact_when_definite`); tried
+  /// but not used: it was not positive definite, and its factorization was wasted
+  bool exact_hessian_tried = false;
+  /// conjugate-gradient iterations on the exact Hessian (`Hessian_projection::Preconditioned_exact`)
+  int cg_iterations = 0;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -172,7 +241,8 @@ enum class Newton_stop
 {
   None,              ///< not run
   Gradient_norm,     ///< `|grad E| <= gradient_tolerance |grad E_0|`
-  Energy_change,     ///< the energy decreased by at most `energy_tolerance |E|`
+  Energy_change,     ///< the energy decreased by at most `energy_tolerance |E|`, and the model predicts as little
+
   Step_size,         ///< the UVs changed by at most `step_tolerance |x|`
   Iteration_limit,   ///< `max_iterations` iterations done (also when it is 0)
   Callback,          ///< the visitor (or callback) asked to stop
@@ -193,6 +263,8 @@ struct Newton_report
   std::vector<Newton_iteration> history;  ///< one entry per iteration
   Newton_stop stop = Newton_stop::None;   ///< which criterion stopped it
   const char* stop_reason = "";       ///< why it stopped, a phrase naming the criterion of `stop`
+  /// the unknown kept fixed to fix the scale (`Newton_options::fix_scale`), -1 if none
+  Eigen::Index pinned_unknown = -1;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -294,7 +366,7 @@ public:
       return report;
     };
     Eigen::VectorXd g;
-    typename NewtonProblem::Matrix H;
+    typename NewtonProblem::Matrix H, H_exact;
     internal::Active_block<SolverTraits> block;
     if(active != nullptr) block.init(*active, Eigen::Index(problem.dimension()));
     // the symbolic analysis, unless one of the same pattern is held (the untangling rounds
@@ -320,10 +392,26 @@ public:
     }
     if(m_options.max_iterations <= 0)
       set_stop(report, Newton_stop::Iteration_limit, "iteration limit (max_iterations = 0)");
+    internal::Pinned_unknown pin;
+    if constexpr(internal::has_scale_invariance<std::decay_t<NewtonProblem>>::value)
+      if(active == nullptr && m_options.fix_scale && problem.scale_invariant() && y.size() > 0)
+      {
+        Eigen::Index k = 0;
+        y.cwiseAbs().maxCoeff(&k);
+        pin.set(k);
+      }
+    report.pinned_unknown = pin.index();
+    auto evaluate = [&](Eigenvalue_filter f, double reg) {
+      problem.evaluate(y, g, H, f, reg);
+      pin.apply(H, g);
+    };
     double g0 = -1.;
     const Hessian_projection mode = m_options.projection;
     bool absolute = mode == Hessian_projection::Absolute || mode == Hessian_projection::Adaptive;
-    bool try_exact = false;  // Exact_when_definite: after a step the model predicted well
+    // Exact_when_definite: the exact Hessian is tried after a step the model predicted well (or
+    // that grew beyond the Newton step). Measured: waiting after a failed attempt (an indefinite
+    // Hessian, one factorization wasted) saves fewer factorizations than it costs iterations
+    bool want_exact = false;
     for(int it = 1; it <= m_options.max_iterations; ++it)
     {
       Newton_iteration rec;
@@ -336,16 +424,18 @@ public:
       auto solve = [&]() { return active != nullptr ? block.solve(H, g, p) : (m_solver.factorize(H) && m_solver.solve(-g, p)); };
       bool ok = false;
       double exact_solve_seconds = 0.;
+      const bool try_exact = want_exact;
       if(try_exact)
       {
-        problem.evaluate(y, g, H, Eigenvalue_filter::None, m_options.regularization);
+        evaluate(Eigenvalue_filter::None, m_options.regularization);
         const auto t1 = Clock::now();
         // the factorizations of this package's solver traits fail on indefinite matrices
         ok = solve() && g.dot(p) < 0.;
         exact_solve_seconds = seconds(t1);
         rec.exact_hessian = ok;
+        rec.exact_hessian_tried = true;
       }
-      if(!ok) problem.evaluate(y, g, H, filter, m_options.regularization);
+      if(!ok) evaluate(filter, m_options.regularization);
       times.hessian_seconds = seconds(t0) - exact_solve_seconds;
       rec.gradient_norm = g.norm();
       if(g0 < 0.) g0 = rec.gradient_norm;
@@ -360,7 +450,7 @@ public:
       if(!ok) ok = solve();
       for(double reg = 1e-6; !ok && reg < 1.; reg *= 100.)  // rare: numerically indefinite
       {
-        problem.evaluate(y, g, H, filter, reg);
+        evaluate(filter, reg);
         ok = solve();
       }
       times.solve_seconds = seconds(t0) + exact_solve_seconds;
@@ -369,6 +459,21 @@ public:
         report.code = ERROR_SOLVER_FAILED;
         set_stop(report, Newton_stop::Solver_failed, "factorization failed");
         break;
+      }
+      if(mode == Hessian_projection::Preconditioned_exact && active == nullptr)
+      {
+        // refine the clamped direction towards the exact Newton step by conjugate gradients on
+        // the exact Hessian, preconditioned by the clamped Hessian's factorization (held by the
+        // solver): no second factorization
+        const auto t1 = Clock::now();
+        Eigen::VectorXd g_exact;
+        problem.evaluate(y, g_exact, H_exact, Eigenvalue_filter::None, m_options.regularization);
+        pin.apply(H_exact, g_exact);
+        const double hessian_part = seconds(t1);
+        times.hessian_seconds += hessian_part;
+        const double eta = (std::min)(m_options.cg_forcing, std::sqrt(rec.gradient_norm / g0));
+        rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian);
+        times.solve_seconds += seconds(t1) - hessian_part;
       }
       if(m_direction_observer) m_direction_observer(y, g, p);
       t0 = Clock::now();
@@ -396,17 +501,23 @@ public:
       rec.model_ratio = predicted > 0. ? (e - e_new) / predicted : 0.;
       if(mode == Hessian_projection::Adaptive)
         absolute = !(rec.model_ratio >= m_options.adaptive_projection_ratio);
+      // a step grown beyond the Newton step (t > 1) means the model overestimated the curvature
+      // along it: the exact Hessian is worth a try then too (the ratio is meaningless for t > 2)
       if(mode == Hessian_projection::Exact_when_definite)
-        try_exact = rec.model_ratio >= m_options.adaptive_projection_ratio;
+        want_exact = rec.model_ratio >= m_options.adaptive_projection_ratio || t > 1.;
       report.history.push_back(rec);
       report.iterations = it;
       const double decrease = e - e_new;
       e = e_new;
       report.final_energy = e;
       if(!visitor.iteration_done(rec, times)) { set_stop(report, Newton_stop::Callback, "stopped by the visitor"); break; }
-      if(decrease <= m_options.energy_tolerance * std::abs(e))
+      // a small decrease is convergence only if the model also predicts little more (half the
+      // Newton decrement): a step cut short by the injectivity bound or by backtracking far from
+      // the minimum decreases little too
+      if(decrease <= m_options.energy_tolerance * std::abs(e) &&
+         0.5 * rec.newton_decrement <= m_options.energy_tolerance * std::abs(e))
       {
-        set_stop(report, Newton_stop::Energy_change, "relative energy change (decrease <= energy_tolerance |E|)");
+        set_stop(report, Newton_stop::Energy_change, "relative energy change (decrease and predicted decrease <= energy_tolerance |E|)");
         break;
       }
       if(t * step_norm <= m_options.step_tolerance * y_norm)
@@ -420,6 +531,47 @@ public:
   }
 
 private:
+  // Conjugate gradients on H_exact p = -g (lower triangle stored), preconditioned by the
+  // factorization the solver holds, from 0; p holds the preconditioned gradient step (the
+  // clamped Newton direction) on entry and the result on exit. Truncated (Steihaug 1983) at
+  // negative curvature, at |r| <= eta |g|, or after `cg_max_iterations`; every iterate is a
+  // descent direction. `converged`: the residual test was met (the exact Newton step up to
+  // eta). Returns the iterations done.
+  int preconditioned_cg(const Eigen::SparseMatrix<double>& H_exact, const Eigen::VectorXd& g, double eta,
+                        Eigen::VectorXd& p, bool& converged)
+  {
+    converged = false;
+    const double g_norm = g.norm();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size()), r = -g, z = p, d = z, q;
+    double rz = r.dot(z);
+    int k = 0;
+    for(; k < m_options.cg_max_iterations; ++k)
+    {
+      q = H_exact.template selfadjointView<Eigen::Lower>() * d;
+      const double kappa = d.dot(q);
+      if(!(kappa > 0.) || !(rz > 0.))
+      {
+        if(k == 0) return 0;  // negative curvature along the clamped direction: keep it
+        break;
+      }
+      const double alpha = rz / kappa;
+      x += alpha * d;
+      r -= alpha * q;
+      if(r.norm() <= eta * g_norm)
+      {
+        converged = true;
+        ++k;
+        break;
+      }
+      if(!m_solver.solve(r, z)) { ++k; break; }
+      const double rz_next = r.dot(z);
+      d = z + (rz_next / rz) * d;
+      rz = rz_next;
+    }
+    if(k > 0 && x.allFinite() && g.dot(x) < 0.) p = x;
+    return k;
+  }
+
   static void set_stop(Newton_report& r, Newton_stop stop, const char* reason)
   {
     r.stop = stop;

@@ -54,7 +54,11 @@ struct Parameterization_options
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options
   Initial_layout_options layout;    ///< initial layout options
-  Newton_options newton;            ///< optimizer options
+  /// optimizer options; the pipeline changes three defaults: `energy_tolerance` 1e-6,
+  /// `projection` `Preconditioned_exact` and `max_step_growth` 16 (measured on the shared
+  /// meshes: 2-5x fewer iterations to the same energy than projected Newton with clamped
+  /// eigenvalues, issue 12)
+  Newton_options newton;
   /// called after every Newton iteration (may be empty); return false to stop
   std::function<bool(const Newton_iteration&)> progress;
   /// progress log of the phases (may be empty), for long runs: called with one short line
@@ -67,7 +71,12 @@ struct Parameterization_options
   /// measures`. `compute_seamless_start()` and `optimize_and_measure()` log their phases too.
   std::function<void(const std::string&)> log;
 
-  Parameterization_options() { newton.energy_tolerance = 1e-6; }
+  Parameterization_options()
+  {
+    newton.energy_tolerance = 1e-6;
+    newton.projection = Hessian_projection::Preconditioned_exact;
+    newton.max_step_growth = 16.;
+  }
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer

@@ -199,6 +199,11 @@ public:
   const Problem& problem() const { return m_problem; }
   /// returns the energy
   const Energy& energy_terms() const { return m_energy; }
+  /// returns whether the energy is invariant to scaling the map (`y -> s y`: the map is linear
+  /// in `y`, one wedge pinned at the origin), e.g. MIPS + shear: then `E` is constant along the
+  /// ray through `y`, its exact Hessian is singular at the minimum, and `Newton_optimizer`
+  /// keeps one unknown fixed to fix the scale
+  bool scale_invariant() const { return internal::is_scale_invariant_energy(m_energy); }
   /// returns the number of unknowns
   std::size_t dimension() const { return m_problem.dimension(); }
   /// returns the fixed sparsity pattern of the Hessian (lower triangle)

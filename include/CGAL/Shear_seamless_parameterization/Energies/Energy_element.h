@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Shear_seamless_parameterization {
@@ -81,6 +83,26 @@ struct Hinge_context
 };
 
 namespace internal {
+
+// whether E tells its scale invariance at run time (a combination: it depends on the weights)
+// or as the constant `is_scale_invariant` (a single energy; an energy without it is not)
+template <class E, class = void>
+struct has_scale_invariant_function : std::false_type {};
+template <class E>
+struct has_scale_invariant_function<E, std::void_t<decltype(std::declval<const E&>().scale_invariant())>> : std::true_type {};
+template <class E, class = void>
+struct has_scale_invariant_constant : std::false_type {};
+template <class E>
+struct has_scale_invariant_constant<E, std::void_t<decltype(E::is_scale_invariant)>> : std::true_type {};
+
+template <class E>
+bool is_scale_invariant_energy(const E& e)
+{
+  if constexpr(has_scale_invariant_function<E>::value) return e.scale_invariant();
+  else if constexpr(has_scale_invariant_constant<E>::value) return bool(E::is_scale_invariant);
+  else { (void)e; return false; }
+}
+
 
 // Shared plumbing of the energy policies: value(), gradient(), hessian() and clamped_hessian()
 // from evaluate(), and the data of the built-in energies (element_data()).

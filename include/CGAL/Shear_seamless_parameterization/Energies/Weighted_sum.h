@@ -98,6 +98,10 @@ public:
 
   /// returns the weights
   const std::array<double, size>& weights() const { return m_weights; }
+  /// returns whether the sum is invariant to a scaling of the map (`J -> s J`): whether every
+  /// term of nonzero weight is (its constant `is_scale_invariant`; a term without one is taken
+  /// as not invariant); the optimizer then fixes the scale
+  bool scale_invariant() const { return scale_invariant(std::make_index_sequence<size>()); }
   /// sets the weight of term `i`
   void set_weight(std::size_t i, double w) { m_weights[i] = w; }
   /// returns term `I`
@@ -217,6 +221,12 @@ private:
       if(gradient != nullptr) *gradient += w * g;
       if(hessian != nullptr) *hessian += w * h;
     }
+  }
+
+  template <std::size_t... I>
+  bool scale_invariant(std::index_sequence<I...>) const
+  {
+    return ((m_weights[I] == 0. || internal::is_scale_invariant_energy(std::get<I>(m_energies))) && ...);
   }
 
   std::array<double, size> m_weights;

@@ -31,7 +31,13 @@ enum class Hessian_projection
   /// factorization succeeds); otherwise fall back to `Clamp`. Plain Newton near the minimum:
   /// quadratic instead of linear convergence where element Hessians stay indefinite at the
   /// minimum (the shear term)
-  Exact_when_definite
+  Exact_when_definite,
+  /// `Clamp` for the factorization, then the direction is refined towards the exact Newton
+  /// step by conjugate gradients on the exact Hessian, preconditioned by that factorization
+  /// and truncated at negative curvature (Steihaug 1983): the exact model where it is convex
+  /// along the Krylov directions, without a second factorization
+  /// (`Newton_options::cg_max_iterations`, `cg_forcing`)
+  Preconditioned_exact
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
