@@ -65,6 +65,10 @@ public:
   /// (optional) returns a positive semi-definite approximation of the Hessian (e.g. in closed
   /// form), used instead of clamping the exact one's eigenvalues
   Hessian projected_hessian(const Input& x, const Element_data& data) const;
+  /// (optional) whether `E(s J) = E(J)` for `s > 0` (MIPS, shear, smoothness); an energy without
+  /// it is taken as not scale invariant. A `Weighted_sum` is invariant when all its terms of
+  /// nonzero weight are; the optimizer then fixes the map's scale (`Newton_options::fix_scale`).
+  static constexpr bool is_scale_invariant = false;
 
   /// @}
 };
