@@ -357,9 +357,6 @@ private:
       }
       touched.clear();
     };
-    // live_refs[j]: how many eliminated wedges' expressions reference the free wedge j (the
-    // cost of pivoting on j: every one of them gets the pivot row substituted)
-    std::vector<std::size_t> live_refs(n, 0);
     auto pivot_on = [&](const Expression& row, std::size_t p) {
       Complex cp = 0.;
       for(const auto& t : row) if(t.first == p) cp = t.second;
@@ -374,15 +371,14 @@ private:
         bool has = false;
         for(const auto& t : expr[d]) if(t.first == p) { cd = t.second; has = true; }
         if(!has) continue;
-        for(const auto& t : expr[d]) { --live_refs[t.first]; if(t.first != p) add(t.first, t.second); }
+        for(const auto& t : expr[d]) if(t.first != p) add(t.first, t.second);
         for(const auto& t : e) add(t.first, cd * t.second);
         collect(expr[d]);
-        for(const auto& t : expr[d]) ++live_refs[t.first];
         for(const auto& t : e) dependents[t.first].push_back(d);
       }
       expr[p] = e;
       eliminated[p] = 1;
-      for(const auto& t : e) { dependents[t.first].push_back(p); ++live_refs[t.first]; }
+      for(const auto& t : e) dependents[t.first].push_back(p);
     };
     Expression row;
     for(const Seam_edge& s : m_seams)
@@ -394,27 +390,14 @@ private:
       add(s.p1, rho);
       collect(row);
       if(row.empty()) { ++m_redundant; continue; }
-      // Markowitz-like pivot: among the unknowns of the row with a coefficient not much smaller
-      // than the largest (stability), the one fewest eliminated expressions reference (least
-      // fill: each of them gets the row substituted), then the edge's own wedges in the order
-      // q2, q1, p2, p1 (along an arc this chains b_k = b_0 + R^k (a_k - a_0): 3 terms), then
-      // the lowest index. Cheese (genus 133, 1310 cones): 100677 -> 89446 terms in T, the sum over
-      // faces of (terms of its wedges)^2, the assembly's work, 35.5M -> 19.5M; others within 3%.
-      double largest = 0.;
-      for(const auto& t : row) largest = (std::max)(largest, std::abs(t.second));
-      std::size_t p = std::size_t(-1), best_refs = std::size_t(-1);
-      int best_rank = 5;
-      for(const auto& t : row)
+      std::size_t p = std::size_t(-1);
+      for(std::size_t cand : {s.q2, s.q1, s.p2, s.p1})
+        for(const auto& t : row)
+          if(t.first == cand && p == std::size_t(-1)) p = cand;
+      if(p == std::size_t(-1))
       {
-        if(std::abs(t.second) < 0.5 * largest) continue;
-        const std::size_t w = t.first;
-        const int rank = w == s.q2 ? 0 : w == s.q1 ? 1 : w == s.p2 ? 2 : w == s.p1 ? 3 : 4;
-        if(live_refs[w] < best_refs || (live_refs[w] == best_refs && rank < best_rank))
-        {
-          p = w;
-          best_refs = live_refs[w];
-          best_rank = rank;
-        }
+        double best = 0.;
+        for(const auto& t : row) if(std::abs(t.second) > best) { best = std::abs(t.second); p = t.first; }
       }
       pivot_on(row, p);
     }
