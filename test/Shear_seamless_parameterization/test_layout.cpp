@@ -820,11 +820,24 @@ TEST(Parameterize, each_component_on_its_own_with_combined_statistics)
 // now cancelled: both layouts are locally injective without untangling.
 TEST(Initial_layout, lone_cone_pair_on_a_torus_gives_an_injective_layout)
 {
-  // (the generated 60x12 torus of the field test is not here: the pipeline runs on normalized
-  // points, and there the smoothest field's pair sits where the shortest cancellation path
-  // leaves a field with non-trivial holonomy, so the pair stays and the layout fails. A tie
-  // of a symmetric synthetic mesh broken by round-off; no demo or shared mesh shows it. A
-  // cancellation that tries paths in other homology classes would fix it.)
+  // The generated 60x12 torus (R = 6): the pipeline runs on normalized points, and there the
+  // smoothest field's pair sits where the shortest cancellation path leaves a field with
+  // holonomy (a quarter turn around one generator); the cancellation then turns the path around
+  // the torus's generator loops (another homology class) until the holonomy is trivial. It
+  // used to keep the pair, and its layout wound the -1 cone a quarter turn and a regular
+  // vertex twice (2 angle-sum failures, no flipped face).
+  {
+    Mesh m;
+    ssp_test::make_torus(m, 6., 1., 60, 12);
+    Layout_run r(m);
+    ASSERT_EQ(r.code, SSP::OK);
+    EXPECT_EQ(r.field.cancelled_torus_cone_pairs, 1u);
+    EXPECT_EQ(r.field.cones, 0u);
+    const SSP::Layout_check c = SSP::check_layout(m, *r.problem, r.problem->x(r.y), r.cone);
+    EXPECT_EQ(c.flipped_faces, 0u);
+    EXPECT_EQ(c.angle_sum_failures, 0u);
+    EXPECT_LT(c.max_angle_sum_error, 1e-9);
+  }
   Mesh hole;
   ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/hole.off", hole), SSP::OK);
   for(Mesh* m : {&hole})
@@ -848,4 +861,65 @@ TEST(Initial_layout, lone_cone_pair_on_a_torus_gives_an_injective_layout)
   EXPECT_EQ(SSP::parameterize(m, uv, SSP::Parameterization_options(), &rep), SSP::OK) << rep.message;
   EXPECT_EQ(rep.flipped_faces, 0u);
   EXPECT_EQ(rep.field.cones, 0u);
+}
+
+namespace {
+
+// Default_solver_traits that counts its factorizations
+struct Counting_solver_traits : SSP::Default_solver_traits
+{
+  int* factorizations;
+  explicit Counting_solver_traits(int* count = nullptr) : factorizations(count) {}
+  bool factorize(const Matrix& A)
+  {
+    if(factorizations != nullptr) ++*factorizations;
+    return SSP::Default_solver_traits::factorize(A);
+  }
+};
+int counted_factorizations = 0;
+struct Global_counting_solver_traits : Counting_solver_traits
+{
+  Global_counting_solver_traits() : Counting_solver_traits(&counted_factorizations) {}
+};
+
+} // namespace
+
+// Initial_layout_options::complex_poisson: the Poisson system solved in complex form (half the
+// unknowns, an internal complex Cholesky) has the same minimizer as the real one solved through
+// the SolverTraits, which then factorize nothing for the Poisson solve
+TEST(Initial_layout, complex_poisson_solve_equals_the_real_one)
+{
+  for(int mesh = 0; mesh < 2; ++mesh)
+  {
+    Mesh m;
+    if(mesh == 0) ssp_test::make_torus(m, 3., 1., 40, 14);  // cones, a seam with rotations
+    else ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/elephant.off", m), SSP::OK);
+    ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
+    ASSERT_EQ(p.space_code, SSP::OK);
+    SSP::Seamless_problem<Mesh> problem(m, p.space);
+    SSP::Initial_layout_options o;
+    o.stiffening_rounds = 0;  // the Poisson solve alone
+    o.local_untangling_rings = 0;
+    o.max_untangling_rounds = 0;
+    Eigen::VectorXd y_complex, y_real;
+    SSP::Initial_layout_statistics st_complex, st_real;
+    counted_factorizations = 0;
+    SSP::compute_initial_layout<Mesh, Global_counting_solver_traits>(problem, y_complex, o, &st_complex);
+    EXPECT_EQ(counted_factorizations, 0);
+    o.complex_poisson = false;
+    SSP::compute_initial_layout<Mesh, Global_counting_solver_traits>(problem, y_real, o, &st_real);
+    EXPECT_EQ(counted_factorizations, 1);
+    ASSERT_EQ(y_complex.size(), y_real.size());
+    EXPECT_LT((y_complex - y_real).norm(), 1e-9 * y_real.norm()) << mesh;
+    EXPECT_EQ(st_complex.flipped_after_poisson, st_real.flipped_after_poisson) << mesh;
+    // and the whole layout (stiffening, untangling) agrees on the outcome
+    SSP::Initial_layout_options d;
+    Eigen::VectorXd y1, y2;
+    SSP::Initial_layout_statistics s1, s2;
+    EXPECT_EQ(SSP::compute_initial_layout(problem, y1, d, &s1), SSP::OK);
+    d.complex_poisson = false;
+    EXPECT_EQ(SSP::compute_initial_layout(problem, y2, d, &s2), SSP::OK);
+    EXPECT_EQ(s1.stiffening_rounds, s2.stiffening_rounds) << mesh;
+    EXPECT_EQ(s1.flipped_after_stiffening, s2.flipped_after_stiffening) << mesh;
+  }
 }

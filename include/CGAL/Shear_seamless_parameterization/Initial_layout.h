@@ -12,12 +12,14 @@
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/internal/complex_poisson.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,12 @@ struct Initial_layout_options
   double lambda = 0.5;              ///< area weight of the untangling energy
   int local_untangling_rings = 4;   ///< rings around flipped faces moved by the local untangling first (0: global only)
   int max_local_untangling_rounds = 5;  ///< rounds of each local attempt
+  /// solve the Poisson and stiffening systems in complex form (the energy is a Hermitian form
+  /// in the complex unknowns: half the unknowns, a quarter of the entries; CHOLMOD's complex
+  /// supernodal Cholesky when available, else Eigen's `SimplicialLDLT`) instead of the real
+  /// system through the `SolverTraits` (same minimizer up to round-off; 3-6x faster
+  /// factorizations). The untangling always uses the `SolverTraits`.
+  bool complex_poisson = true;
   /// progress log (may be empty): called with one short line after the Poisson solve, after
   /// each stiffening round and after each local and global untangling round, with the number
   /// of faces still flipped and the time of that step, e.g. `"stiffening round 2: 3 flipped
@@ -238,21 +246,44 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
   // which untangling alone (a local method) does not: see the closing note of the issue.
   Eigen::VectorXd x;
   {
-    // the Poisson objective, whose face weight factors are the stiffness
-    Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy> poisson(problem, internal::Frame_least_squares_energy());
+    // the stiffness: face weight factors of the Poisson energy
+    std::vector<double> stiffness(problem.face_count(), 1.);
+    std::unique_ptr<Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>> poisson;
+    std::unique_ptr<internal::Complex_poisson_system<TriangleMesh>> complex_system;
     SolverTraits solver;
+    internal::Complex_cholesky complex_solver;
     bool analyzed = false;
+    // the minimizer of the Poisson energy with the current stiffness, in p
+    auto solve_poisson = [&](Eigen::VectorXd& p) {
+      if(options.complex_poisson)
+      {
+        if(!complex_system) complex_system.reset(new internal::Complex_poisson_system<TriangleMesh>(problem));
+        Eigen::VectorXcd b, yc;
+        complex_system->assemble(stiffness, b);
+        if(!analyzed && !complex_solver.analyze_pattern(complex_system->matrix())) return false;
+        analyzed = true;
+        if(!complex_solver.factorize(complex_system->matrix()) || !complex_solver.solve(b, yc)) return false;
+        p.resize(2 * yc.size());
+        for(Eigen::Index j = 0; j < yc.size(); ++j) { p[2 * j] = yc[j].real(); p[2 * j + 1] = yc[j].imag(); }
+        return true;
+      }
+      if(!poisson) poisson.reset(new Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>(problem, internal::Frame_least_squares_energy()));
+      for(std::size_t i = 0; i < problem.face_count(); ++i) poisson->set_face_weight_factor(i, stiffness[i]);
+      // the energy is quadratic, so one Newton step from 0 is its minimizer
+      Eigen::VectorXd zero = Eigen::VectorXd::Zero(Eigen::Index(problem.dimension())), g;
+      typename Seamless_problem<TriangleMesh>::Matrix H;
+      poisson->evaluate(zero, g, H, Eigenvalue_filter::Clamp, 0.);
+      if(!analyzed && !solver.analyze_pattern(H)) return false;
+      analyzed = true;
+      return solver.factorize(H) && solver.solve(-g, p);
+    };
     Eigen::VectorXd best_y;
     std::size_t best_flipped = std::numeric_limits<std::size_t>::max();
     for(int round = 0; round <= options.stiffening_rounds; ++round)
     {
       const auto t_round = Clock::now();
-      Eigen::VectorXd zero = Eigen::VectorXd::Zero(Eigen::Index(problem.dimension())), g, p;
-      typename Seamless_problem<TriangleMesh>::Matrix H;
-      poisson.evaluate(zero, g, H, Eigenvalue_filter::Clamp, 0.);
-      if(!analyzed && !solver.analyze_pattern(H)) return ERROR_SOLVER_FAILED;
-      analyzed = true;
-      if(!solver.factorize(H) || !solver.solve(-g, p)) return ERROR_SOLVER_FAILED;
+      Eigen::VectorXd p;
+      if(!solve_poisson(p)) return ERROR_SOLVER_FAILED;
       x = problem.x(p);
       const std::size_t flipped = count_flipped_faces(problem, x);
       if(round == 0) st.flipped_after_poisson = flipped;
@@ -292,7 +323,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         const Eigen::Matrix2d J = problem.jacobian(i, x);
         const double misfit = (J - problem.frame(i)).squaredNorm();
         const double factor = (J.determinant() > 0.) ? 1. + (std::min)(misfit, 1.) : 2.;
-        poisson.set_face_weight_factor(i, poisson.face_weight_factor(i) * factor);
+        stiffness[i] *= factor;
       }
     }
     y = best_y;
