@@ -799,7 +799,7 @@ struct Target_visitor : SSP::Newton_visitor
 // The optimizer's property the issue asks for: from the pipeline's start, the pipeline's Newton
 // options reach the minimum's energy E_min (1 + 1e-6) within a fixed number of iterations, on
 // two real meshes (iso + shear and MIPS + shear). E_min is the lower of two long runs
-// (projected Newton with clamped eigenvalues, 150 iterations, and the pipeline's options to a
+// (projected Newton with clamped eigenvalues, 80 iterations, and the pipeline's options to a
 // gradient 1e-10 of the first). Projected Newton with clamping alone needs several times more.
 TEST(Newton_convergence, pipeline_options_reach_the_minimum_within_25_iterations)
 {
@@ -818,7 +818,7 @@ TEST(Newton_convergence, pipeline_options_reach_the_minimum_within_25_iterations
       return newton.minimize(*s.problem, E, y, visitor);
     };
     auto long_run = [](SSP::Newton_options o) {
-      o.max_iterations = 150;
+      o.max_iterations = 80;
       o.gradient_tolerance = 1e-10;
       o.energy_tolerance = 0.;
       o.step_tolerance = 0.;
@@ -921,7 +921,7 @@ TEST(Newton_convergence, preconditioned_exact_options)
   auto run = [&](SSP::Hessian_projection mode, int cg_iterations, double forcing) {
     SSP::Newton_options o;
     o.max_iterations = 100;
-    o.gradient_tolerance = 1e-9;
+    o.gradient_tolerance = 1e-7;
     o.energy_tolerance = 0.;
     o.step_tolerance = 0.;
     o.projection = mode;

@@ -145,6 +145,15 @@ private:
   std::vector<Eigen::Index> m_positions;
 };
 
+// whether a NewtonProblem evaluates the filtered and the exact Hessian in one pass (optional)
+template <class P, class = void>
+struct has_evaluate_with_exact : std::false_type {};
+template <class P>
+struct has_evaluate_with_exact<P, std::void_t<decltype(std::declval<P&>().evaluate_with_exact(
+                                      std::declval<const Eigen::VectorXd&>(), std::declval<Eigen::VectorXd&>(),
+                                      std::declval<typename P::Matrix&>(), std::declval<typename P::Matrix&>(),
+                                      Eigenvalue_filter::Clamp, 0.))>> : std::true_type {};
+
 // whether a NewtonProblem tells that its energy is scale invariant (an optional member)
 template <class P, class = void>
 struct has_scale_invariance : std::false_type {};
@@ -401,8 +410,19 @@ public:
         pin.set(k);
       }
     report.pinned_unknown = pin.index();
+    const bool refine = m_options.projection == Hessian_projection::Preconditioned_exact && active == nullptr;
+    bool have_exact = false;  // H_exact holds the exact Hessian of this iteration
     auto evaluate = [&](Eigenvalue_filter f, double reg) {
-      problem.evaluate(y, g, H, f, reg);
+      have_exact = false;
+      if constexpr(internal::has_evaluate_with_exact<std::decay_t<NewtonProblem>>::value)
+        if(refine && f != Eigenvalue_filter::None)
+        {
+          problem.evaluate_with_exact(y, g, H, H_exact, f, reg);
+          Eigen::VectorXd g_copy = g;
+          pin.apply(H_exact, g_copy);
+          have_exact = true;
+        }
+      if(!have_exact) problem.evaluate(y, g, H, f, reg);
       pin.apply(H, g);
     };
     double g0 = -1.;
@@ -460,15 +480,18 @@ public:
         set_stop(report, Newton_stop::Solver_failed, "factorization failed");
         break;
       }
-      if(mode == Hessian_projection::Preconditioned_exact && active == nullptr)
+      if(refine)
       {
         // refine the clamped direction towards the exact Newton step by conjugate gradients on
         // the exact Hessian, preconditioned by the clamped Hessian's factorization (held by the
         // solver): no second factorization
         const auto t1 = Clock::now();
-        Eigen::VectorXd g_exact;
-        problem.evaluate(y, g_exact, H_exact, Eigenvalue_filter::None, m_options.regularization);
-        pin.apply(H_exact, g_exact);
+        if(!have_exact)  // a problem without evaluate_with_exact(): a second evaluation
+        {
+          Eigen::VectorXd g_exact;
+          problem.evaluate(y, g_exact, H_exact, Eigenvalue_filter::None, m_options.regularization);
+          pin.apply(H_exact, g_exact);
+        }
         const double hessian_part = seconds(t1);
         times.hessian_seconds += hessian_part;
         const double eta = (std::min)(m_options.cg_forcing, std::sqrt(rec.gradient_norm / g0));

@@ -252,6 +252,23 @@ public:
   double evaluate(const Vector& y, Vector& gradient, Matrix& hessian, Eigenvalue_filter filter = Eigenvalue_filter::Clamp,
                   double regularization = 1e-9)
   {
+    return evaluate_impl(y, gradient, hessian, nullptr, filter, regularization);
+  }
+
+  /// same as `evaluate()`, and writes the exact Hessian (no filter, same regularization) into
+  /// `exact_hessian`: one element evaluation for both, for `Hessian_projection::Preconditioned_exact`
+  /// (an optional member of `NewtonProblem`)
+  double evaluate_with_exact(const Vector& y, Vector& gradient, Matrix& hessian, Matrix& exact_hessian,
+                             Eigenvalue_filter filter, double regularization = 1e-9)
+  {
+    return evaluate_impl(y, gradient, hessian, &exact_hessian, filter, regularization);
+  }
+
+private:
+  double evaluate_impl(const Vector& y, Vector& gradient, Matrix& hessian, Matrix* exact_hessian, Eigenvalue_filter filter,
+                       double regularization)
+  {
+    const bool with_exact = exact_hessian != nullptr && filter != Eigenvalue_filter::None;
     const Vector xx = m_problem.x(y);
     // Element evaluation (the costly part: J-space derivatives, 4x4 eigen-decomposition, chain
     // rule) is independent per element: it runs (maybe in parallel) into per-element buffers;
@@ -260,6 +277,7 @@ public:
     m_face_value.resize(nf);
     m_face_gradient.resize(nf);
     m_face_hessian.resize(nf);
+    m_face_exact.resize(with_exact ? nf : 0);
     if constexpr(View::has_faces)
     {
       auto element = [&](std::size_t i) {
@@ -267,7 +285,7 @@ public:
         Eigen::Matrix<double, 4, 4> HJ;
         const Eigen::Matrix2d J = m_problem.jacobian(i, xx);
         const bool own = View::own_face_projection && filter == Eigenvalue_filter::Clamp;
-        const double fe = View::face(m_energy, J, m_face_data[i], &gJ, own ? nullptr : &HJ);
+        const double fe = View::face(m_energy, J, m_face_data[i], &gJ, own && !with_exact ? nullptr : &HJ);
         m_face_value[i] = fe;
         if(!(fe < std::numeric_limits<double>::infinity())) return;
         const double w = face_weight(i);
@@ -275,6 +293,7 @@ public:
         m_face_gradient[i] = w * t.pull_back_gradient(gJ);
         m_face_hessian[i] = w * t.pull_back_hessian(own ? View::face_projection(m_energy, J, m_face_data[i])
                                                         : internal::project_to_psd<4>(HJ, filter));
+        if(with_exact) m_face_exact[i] = w * t.pull_back_hessian(HJ);
       };
       internal::for_each_element<ConcurrencyTag>(nf, 1024, element);
     }
@@ -282,6 +301,7 @@ public:
     m_hinge_value.resize(nh);
     m_hinge_gradient.resize(nh);
     m_hinge_hessian.resize(nh);
+    m_hinge_exact.resize(with_exact ? nh : 0);
     if constexpr(View::has_hinges)
     {
       auto hinge = [&](std::size_t k) {
@@ -292,7 +312,7 @@ public:
         p.J1 = m_problem.jacobian(hg.f1, xx);
         p.J2 = m_problem.jacobian(hg.f2, xx);
         const bool own = View::own_hinge_projection && filter == Eigenvalue_filter::Clamp;
-        const double he = View::hinge(m_energy, p, m_hinge_data[k], &g8, own ? nullptr : &H8);
+        const double he = View::hinge(m_energy, p, m_hinge_data[k], &g8, own && !with_exact ? nullptr : &H8);
         m_hinge_value[k] = he;
         if(!(he < std::numeric_limits<double>::infinity())) return;
         const Eigen::Matrix<double, 8, 8> P = own ? View::hinge_projection(m_energy, p, m_hinge_data[k])
@@ -302,6 +322,7 @@ public:
         D.template block<4, 6>(4, 6) = m_problem.triangle(hg.f2).DJ();
         m_hinge_gradient[k] = hg.weight * D.transpose() * g8;
         m_hinge_hessian[k] = hg.weight * D.transpose() * P * D;
+        if(with_exact) m_hinge_exact[k] = hg.weight * D.transpose() * H8 * D;
       };
       internal::for_each_element<ConcurrencyTag>(nh, 512, hinge);
     }
@@ -321,8 +342,24 @@ public:
       m_assembler.add_hinge(k, m_problem.hinge_wedges(k), m_hinge_gradient[k], m_hinge_hessian[k], gradient);
     }
     m_assembler.finish(hessian, regularization);
+    if(exact_hessian != nullptr)
+    {
+      if(!with_exact) *exact_hessian = hessian;  // the filter was None: the same matrix
+      else
+      {
+        // the same gradient again (into a scratch vector) and the exact element Hessians
+        m_assembler.begin(m_scratch_gradient);
+        for(std::size_t i = 0; i < nf; ++i)
+          m_assembler.add_face(i, m_problem.wedges(i), m_face_gradient[i], m_face_exact[i], m_scratch_gradient);
+        for(std::size_t k = 0; k < nh; ++k)
+          m_assembler.add_hinge(k, m_problem.hinge_wedges(k), m_hinge_gradient[k], m_hinge_exact[k], m_scratch_gradient);
+        m_assembler.finish(*exact_hessian, regularization);
+      }
+    }
     return e;
   }
+
+public:
 
   /// returns the largest step `t` in (0, `t_max`] along `p` from `y` before some face's
   /// `det J` reaches 0 (`max_injective_step()`)
@@ -345,6 +382,10 @@ private:
   std::vector<Hessian6, Eigen::aligned_allocator<Hessian6>> m_face_hessian;
   std::vector<Gradient12, Eigen::aligned_allocator<Gradient12>> m_hinge_gradient;
   std::vector<Hessian12, Eigen::aligned_allocator<Hessian12>> m_hinge_hessian;
+  // the exact element Hessians, pulled back (evaluate_with_exact() only)
+  std::vector<Hessian6, Eigen::aligned_allocator<Hessian6>> m_face_exact;
+  std::vector<Hessian12, Eigen::aligned_allocator<Hessian12>> m_hinge_exact;
+  Vector m_scratch_gradient;
 };
 
 } // namespace Shear_seamless_parameterization
