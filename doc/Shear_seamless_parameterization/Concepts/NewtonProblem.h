@@ -44,6 +44,11 @@ public:
   /// returns the norm of a change `p` of the unknowns in the problem's natural coordinates (for
   /// `Newton_options::step_tolerance`: `|change(t p)| <= tol |change(y)|`)
   double change_norm(const Vector& p) const;
+  /// (optional) same as `evaluate()`, and writes the exact Hessian (no filter) into
+  /// `exact_hessian`, from the same element evaluation; used by
+  /// `Hessian_projection::Preconditioned_exact` (without it the problem is evaluated twice)
+  double evaluate_with_exact(const Vector& y, Vector& gradient, Matrix& hessian, Matrix& exact_hessian,
+                             Eigenvalue_filter filter, double regularization);
   /// (optional) returns whether the energy is invariant to scaling the unknowns (`E(s y) = E(y)`
   /// for `s > 0`); then `Newton_optimizer` keeps the largest unknown fixed
   /// (`Newton_options::fix_scale`). A problem without this member is taken as not invariant.
