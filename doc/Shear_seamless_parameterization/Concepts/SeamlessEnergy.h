@@ -14,7 +14,11 @@ What the optimizer requires is `kind`, `Element_data`, `Input` and `evaluate()`;
 members are optional and used when present: `element_data()` makes the per-element data from
 what the problem knows of the element (`Face_context`, `Hinge_context`; without it the data is
 default-constructed), and `projected_hessian()` replaces the optimizer's eigen-decomposition
-clamp of the exact Hessian (with `Hessian_projection::Clamp`). A `Weighted_sum` of models is
+clamp of the exact Hessian (with `Hessian_projection::Clamp`). An optional constant
+`static constexpr bool is_scale_invariant` tells whether \f$E(sJ) = E(J)\f$ for \f$s > 0\f$
+(MIPS, shear, smoothness; an energy without it is taken as not invariant): for a scale-invariant
+energy (a `Weighted_sum` whose terms of nonzero weight all are) the optimizer fixes the map's
+scale (`Newton_options::fix_scale`). A `Weighted_sum` of models is
 itself accepted everywhere a model is (it projects the sum, not each term). The chain-rule kit
 to write one is in `Jacobian_invariants.h`, and `check_derivatives()` checks it against finite
 differences; the manual's examples page shows a new energy end to end.
@@ -65,10 +69,6 @@ public:
   /// (optional) returns a positive semi-definite approximation of the Hessian (e.g. in closed
   /// form), used instead of clamping the exact one's eigenvalues
   Hessian projected_hessian(const Input& x, const Element_data& data) const;
-  /// (optional) whether `E(s J) = E(J)` for `s > 0` (MIPS, shear, smoothness); an energy without
-  /// it is taken as not scale invariant. A `Weighted_sum` is invariant when all its terms of
-  /// nonzero weight are; the optimizer then fixes the map's scale (`Newton_options::fix_scale`).
-  static constexpr bool is_scale_invariant = false;
 
   /// @}
 };
