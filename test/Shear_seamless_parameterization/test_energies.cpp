@@ -779,6 +779,17 @@ struct Convergence_start
     problem = std::make_unique<SSP::Seamless_problem<Convergence_mesh>>(m, space);
     return true;
   }
+  // the same on a torus of revolution (R = 3, r = 1, 48 x 16: 12 cones)
+  bool build_torus()
+  {
+    ssp_test::make_torus(m, 3., 1., 48, 16);
+    std::string message;
+    SSP::Parameterization_options options;
+    SSP::Parameterization_report start;
+    if(SSP::compute_seamless_start(m, options, space, y0, start, &message) != SSP::OK) { ADD_FAILURE() << message; return false; }
+    problem = std::make_unique<SSP::Seamless_problem<Convergence_mesh>>(m, space);
+    return true;
+  }
 };
 
 // stops a run once its energy is at most `target`, remembering the iteration
@@ -862,19 +873,14 @@ TEST(Newton_convergence, pipeline_options_reach_the_minimum_within_25_iterations
 TEST(Newton_convergence, fix_scale_pins_the_largest_unknown_of_a_scale_invariant_energy)
 {
   typedef SSP::internal::Face_pipeline_energy Energy;
-  Convergence_mesh m;
-  ssp_test::make_torus(m, 3., 1., 48, 16);
-  SSP::Parameterization_options options;
-  SSP::Parameterization_report start;
-  SSP::Seamless_space<Convergence_mesh> space;
-  Eigen::VectorXd y0;
-  std::string message;
-  ASSERT_EQ(SSP::compute_seamless_start(m, options, space, y0, start, &message), SSP::OK) << message;
-  const SSP::Seamless_problem<Convergence_mesh> problem(m, space);
+  Convergence_start s;
+  ASSERT_TRUE(s.build_torus());
+  const SSP::Seamless_problem<Convergence_mesh>& problem = *s.problem;
+  const Eigen::VectorXd& y0 = s.y0;
   Eigen::Index k = 0;
   y0.cwiseAbs().maxCoeff(&k);
   auto run = [&](SSP::Regularizer r, bool fix, Eigen::VectorXd& y) {
-    SSP::Newton_options o = options.newton;
+    SSP::Newton_options o = SSP::Parameterization_options().newton;
     o.max_iterations = 30;
     o.fix_scale = fix;
     SSP::Newton_optimizer<Energy> newton(o);
@@ -908,15 +914,10 @@ TEST(Newton_convergence, fix_scale_pins_the_largest_unknown_of_a_scale_invariant
 TEST(Newton_convergence, preconditioned_exact_options)
 {
   typedef SSP::internal::Face_pipeline_energy Energy;
-  Convergence_mesh m;
-  ssp_test::make_torus(m, 3., 1., 48, 16);
-  SSP::Parameterization_options options;
-  SSP::Parameterization_report start;
-  SSP::Seamless_space<Convergence_mesh> space;
-  Eigen::VectorXd y0;
-  std::string message;
-  ASSERT_EQ(SSP::compute_seamless_start(m, options, space, y0, start, &message), SSP::OK) << message;
-  const SSP::Seamless_problem<Convergence_mesh> problem(m, space);
+  Convergence_start s;
+  ASSERT_TRUE(s.build_torus());
+  const SSP::Seamless_problem<Convergence_mesh>& problem = *s.problem;
+  const Eigen::VectorXd& y0 = s.y0;
   const Energy E = SSP::internal::pipeline_energy(SSP::Regularizer::Symmetric_Dirichlet, 10.);
   auto run = [&](SSP::Hessian_projection mode, int cg_iterations, double forcing) {
     SSP::Newton_options o;
