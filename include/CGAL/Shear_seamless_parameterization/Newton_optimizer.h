@@ -113,15 +113,20 @@ public:
   typedef Eigen::SparseMatrix<double> Matrix;
   void set(Eigen::Index k) { m_k = k; m_positions.clear(); m_diagonal = -1; }
   Eigen::Index index() const { return m_k; }
-  bool active() const { return m_k >= 0; }
   void apply(Matrix& H, Eigen::VectorXd& g)
+  {
+    if(m_k < 0) return;
+    apply(H);
+    g[m_k] = 0.;
+  }
+  // the matrix only (a second Hessian of the same gradient)
+  void apply(Matrix& H)
   {
     if(m_k < 0) return;
     if(m_positions.empty() || m_nonzeros != H.nonZeros()) locate(H);
     double* values = H.valuePtr();
     for(Eigen::Index q : m_positions) values[q] = 0.;
     if(m_diagonal >= 0 && !(values[m_diagonal] > 0.)) values[m_diagonal] = 1.;
-    g[m_k] = 0.;
   }
 
 private:
@@ -418,8 +423,7 @@ public:
         if(refine && f != Eigenvalue_filter::None)
         {
           problem.evaluate_with_exact(y, g, H, H_exact, f, reg);
-          Eigen::VectorXd g_copy = g;
-          pin.apply(H_exact, g_copy);
+          pin.apply(H_exact);
           have_exact = true;
         }
       if(!have_exact) problem.evaluate(y, g, H, f, reg);
@@ -490,7 +494,7 @@ public:
         {
           Eigen::VectorXd g_exact;
           problem.evaluate(y, g_exact, H_exact, Eigenvalue_filter::None, m_options.regularization);
-          pin.apply(H_exact, g_exact);
+          pin.apply(H_exact);
         }
         const double hessian_part = seconds(t1);
         times.hessian_seconds += hessian_part;
