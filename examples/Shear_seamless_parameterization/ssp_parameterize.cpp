@@ -44,7 +44,8 @@ static void usage(std::ostream& out)
 {
   out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame|smooth] [--shear-weight W]\n"
          "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet] [--repair]\n"
-         "                        [--feature-edges detected|polylines|both]\n"
+         "                        [--feature-edges detected|polylines|both] [--features iso|align|off]\n"
+         "                        [--feature-angle DEG]\n"
          "                        [--checkerboard F.png] [--theta-map F.png] [--uv-layout F.png] [--figure F.png]\n"
          "                        [--image-size N] [--view DX,DY,DZ[,UX,UY,UZ]]\n"
          "  INPUT            a mesh (OFF, OBJ, PLY, STL); polygons are triangulated, each connected component\n"
@@ -61,6 +62,9 @@ static void usage(std::ostream& out)
          "                   repair functions) instead of refusing such input\n"
          "  --feature-edges S  align the field with the detected sharp edges, the OBJ's l polylines (edges of\n"
          "                   the mesh), or both (default)\n"
+         "  --features M     iso: the field is aligned with the feature edges and each is an iso-line of the\n"
+         "                   map (u or v constant along it; default); align: the field only; off: neither\n"
+         "  --feature-angle A  dihedral angle in degrees (0-180) above which an edge is sharp (default 60)\n"
          "  --checkerboard F the checkerboard of the map on the surface, cones marked (PNG)\n"
          "  --theta-map F    the shear distortion theta per face, 0-20 degrees, with a color bar (PNG)\n"
          "  --uv-layout F    the UV layout in the plane, faces colored by theta (PNG)\n"
@@ -150,6 +154,9 @@ static std::string json_of(const SSP::Parameterization_report& r)
     << ", \"vertices\": " << r.topology.vertices << ", \"genus\": " << r.topology.genus
     << ", \"boundary_loops\": " << r.topology.boundary_loops << ", \"cones\": " << r.field.cones
     << ", \"seam_edges\": " << r.cut.seam_edges << ", \"uv_vertices\": " << r.seam_wedges
+    << ", \"feature_edges\": " << r.iso_lines.feature_edges << ", \"iso_line_edges\": " << r.iso_lines.constrained_edges
+    << ", \"iso_line_skipped_edges\": " << r.iso_lines.misaligned_edges + r.iso_lines.corner_conflicts
+    << ", \"iso_line_released_curves\": " << r.iso_lines.released_curves
     << ", \"theta_mean\": " << json_number(r.distortion.theta_stats.mean)
     << ", \"theta_max\": " << json_number(r.distortion.theta_stats.max) << ", \"tau_mean\": " << json_number(r.distortion.tau_stats.mean)
     << ", \"k_mean\": " << json_number(r.distortion.k_stats.mean) << ", \"xi_mean\": " << json_number(r.distortion.xi_stats.mean)
@@ -167,11 +174,11 @@ static std::string json_of(const SSP::Parameterization_report& r)
 struct Program
 {
   // options
-  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both";
+  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", features = "iso";
   std::string checkerboard_png, theta_png, layout_png, figure_png;
   int image_size = 800;
   std::vector<double> view;
-  double shear_weight = 10.;
+  double shear_weight = 10., feature_angle = 60.;
   int max_iterations = 100;
   bool compare = false, quiet = false, repair = false;
   // results
@@ -201,6 +208,13 @@ struct Program
         if(feature_edges != "detected" && feature_edges != "polylines" && feature_edges != "both")
           throw ssp_cli::Usage_error("--feature-edges: '" + feature_edges + "' is not detected, polylines or both");
       }
+      else if(a == "--features")
+      {
+        features = args.value();
+        if(features != "iso" && features != "align" && features != "off")
+          throw ssp_cli::Usage_error("--features: '" + features + "' is not iso, align or off");
+      }
+      else if(a == "--feature-angle") feature_angle = ssp_cli::parse_double(a, args.value(), 0., 180.);
       else if(a == "--compare") compare = true;
       else if(a == "--repair") repair = true;
       else if(a == "--checkerboard") checkerboard_png = args.value();
@@ -243,7 +257,8 @@ struct Program
       << ", \"package_version\": " << json_string(package_version) << ", \"input\": " << json_string(input)
       << ",\n \"options\": {\"energy\": " << json_string(energy) << ", \"shear_weight\": " << json_number(shear_weight)
       << ", \"max_iterations\": " << max_iterations << ", \"compare\": " << (compare ? "true" : "false")
-      << ", \"repair\": " << (repair ? "true" : "false") << ", \"feature_edges\": " << json_string(feature_edges) << ", \"output\": " << json_string(output)
+      << ", \"repair\": " << (repair ? "true" : "false") << ", \"feature_edges\": " << json_string(feature_edges)
+      << ", \"features\": " << json_string(features) << ", \"feature_angle\": " << json_number(feature_angle) << ", \"output\": " << json_string(output)
       << ", \"image_size\": " << image_size << "},\n \"status\": " << json_string(error.empty() ? "ok" : "error")
       << ", \"error\": " << json_string(error) << ",\n \"input_notes\": [";
     for(std::size_t i = 0; i < read_notes.size(); ++i) o << (i ? ", " : "") << json_string(read_notes[i]);
@@ -281,6 +296,9 @@ struct Program
     options.shear_weight = shear_weight;
     options.feature_edges = feature_edges == "detected" ? SSP::Feature_edges::Detected
                           : feature_edges == "polylines" ? SSP::Feature_edges::User : SSP::Feature_edges::Detected_and_user;
+    options.align_to_features = features != "off";
+    options.feature_iso_lines = features == "iso";
+    options.feature_angle = feature_angle;
     options.newton.max_iterations = max_iterations;
     if(!quiet)
     {

@@ -12,6 +12,7 @@
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
+#include <CGAL/Shear_seamless_parameterization/Subspace_problem.h>
 #include <CGAL/Shear_seamless_parameterization/internal/complex_poisson.h>
 
 #include <algorithm>
@@ -164,17 +165,48 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
   // one objective for all rounds (its pattern, and the solver's analysis, are reused); each
   // round sets its epsilon
   Seamless_objective<TriangleMesh, Energy> objective(problem, Energy({1.}, Untangling_energy(eps, options.lambda)));
+  // a space restricted by other constraints (feature iso-lines): Newton runs in z, y = N z
+  const Linear_subspace& subspace = problem.space().subspace();
+  const bool restricted = problem.space().is_restricted();
+  Eigen::VectorXd z;
+  std::unique_ptr<Subspace_problem<Seamless_objective<TriangleMesh, Energy>>> on_subspace;
+  std::vector<Eigen::Index> active_z;  // the entries of z that move active entries of y only
+  if(restricted)
+  {
+    z = subspace.z(y);
+    on_subspace.reset(new Subspace_problem<Seamless_objective<TriangleMesh, Energy>>(objective, subspace));
+    if(active != nullptr)
+    {
+      std::vector<char> is_active(std::size_t(y.size()), 0);
+      for(Eigen::Index k : *active) is_active[std::size_t(k)] = 1;
+      for(Eigen::Index c = 0; c < subspace.N.outerSize(); ++c)
+      {
+        bool local = true;
+        for(Linear_subspace::Sparse_matrix::InnerIterator it(subspace.N, c); it && local; ++it)
+          local = is_active[std::size_t(it.row())] != 0;
+        if(local) active_z.push_back(c);
+      }
+      if(active_z.empty()) return flipped;
+    }
+  }
   // stop as soon as no face is flipped: the barrier optimization takes over from there
   Newton_timing_visitor visitor([&](const Newton_iteration&) {
     ++st.untangling_newton_iterations;
-    return count_flipped_faces(problem, problem.x(y)) > 0;
+    return count_flipped_faces(problem, problem.x(restricted ? subspace.y(z) : y)) > 0;
   });
   double e_prev = -1.;
   for(int round = 1; round <= max_rounds && flipped > 0; ++round)
   {
     const auto t0 = std::chrono::steady_clock::now();
     objective.set_energy(Energy({1.}, Untangling_energy(eps, options.lambda)));
-    const Newton_report r = newton.minimize(objective, y, visitor, active);
+    Newton_report r;
+    if(restricted)
+    {
+      r = newton.minimize(*on_subspace, z, visitor, active != nullptr ? &active_z : nullptr);
+      y = subspace.y(z);
+    }
+    else
+      r = newton.minimize(objective, y, visitor, active);
     if(r.code != OK) return std::size_t(-1);
     ++st.untangling_rounds;
     if(active != nullptr) ++st.local_untangling_rounds;
@@ -252,10 +284,13 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
     std::unique_ptr<internal::Complex_poisson_system<TriangleMesh>> complex_system;
     SolverTraits solver;
     internal::Complex_cholesky complex_solver;
+    // feature iso-lines (or other real constraints) restrict y to a subspace: real solves in it
+    const Linear_subspace& subspace = problem.space().subspace();
+    const bool restricted = problem.space().is_restricted();
     bool analyzed = false;
     // the minimizer of the Poisson energy with the current stiffness, in p
     auto solve_poisson = [&](Eigen::VectorXd& p) {
-      if(options.complex_poisson)
+      if(options.complex_poisson && !restricted)
       {
         if(!complex_system) complex_system.reset(new internal::Complex_poisson_system<TriangleMesh>(problem));
         Eigen::VectorXcd b, yc;
@@ -272,6 +307,18 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
       // the energy is quadratic, so one Newton step from 0 is its minimizer
       Eigen::VectorXd zero = Eigen::VectorXd::Zero(Eigen::Index(problem.dimension())), g;
       typename Seamless_problem<TriangleMesh>::Matrix H;
+      if(restricted)
+      {
+        // in the subspace z of the other constraints: p = N z
+        Subspace_problem<Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>> on_subspace(*poisson, subspace);
+        Eigen::VectorXd zz = Eigen::VectorXd::Zero(Eigen::Index(subspace.dimension())), pz;
+        on_subspace.evaluate(zz, g, H, Eigenvalue_filter::Clamp, 0.);
+        if(!analyzed && !solver.analyze_pattern(H)) return false;
+        analyzed = true;
+        if(!solver.factorize(H) || !solver.solve(-g, pz)) return false;
+        p = subspace.y(pz);
+        return true;
+      }
       poisson->evaluate(zero, g, H, Eigenvalue_filter::Clamp, 0.);
       if(!analyzed && !solver.analyze_pattern(H)) return false;
       analyzed = true;

@@ -8,6 +8,7 @@
 #include <CGAL/Shear_seamless_parameterization/Cross_field.h>
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Feature_iso_lines.h>
 #include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
 #include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
@@ -50,6 +51,10 @@ struct Parameterization_options
   bool align_to_features = true;    ///< align the field with sharp edges
   double feature_angle = 60.;       ///< dihedral angle (degrees) above which an edge is sharp
   Feature_edges feature_edges = Feature_edges::Detected_and_user;  ///< which edges are features
+  /// map the feature edges to iso-lines (u or v constant along each, exactly: constraints of the
+  /// seamless space, `compute_iso_line_subspace()`; paper, Figs. 9-10); needs the field aligned
+  /// with them (`align_to_features`). False: the field is aligned, the map free
+  bool feature_iso_lines = true;
   bool cancel_adjacent_cones = true;  ///< cancel adjacent cones of opposite signs
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options
@@ -89,6 +94,7 @@ struct Parameterization_report
   Cross_field_statistics field;         ///< field, matchings and cones
   Cut_graph_statistics cut;             ///< cut graph
   std::size_t seam_wedges = 0;          ///< UV corners (Seam_mesh vertices)
+  Iso_line_report iso_lines;            ///< feature edges made iso-lines (`Parameterization_options::feature_iso_lines`)
   Initial_layout_statistics layout;     ///< initial layout
   /// the projection of a given start map onto the seamless maps (with `Stage_maps::start_uv_map()`)
   Map_projection_report start_map;

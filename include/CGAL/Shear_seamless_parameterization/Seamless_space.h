@@ -6,6 +6,7 @@
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_SEAMLESS_SPACE_H
 
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
+#include <CGAL/Shear_seamless_parameterization/Linear_subspace.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
 #include <CGAL/Shear_seamless_parameterization/internal/union_find.h>
 
@@ -21,6 +22,7 @@
 #include <complex>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -85,6 +87,7 @@ public:
                    EdgeMatchingMap matching)
   {
     const auto t0 = std::chrono::steady_clock::now();
+    m_subspace = Linear_subspace();
     internal::Mesh_indexing<TriangleMesh> idx(tm);
     const std::size_t nh = idx.halfedge_list.size(), nf = idx.face_list.size(), ne = idx.edge_list.size();
     m_faces = idx.face_list;
@@ -273,6 +276,14 @@ public:
   /// of the other face of `e`, for `e` as `edges(tm)` yields it: 0 unless `e` is a seam edge
   template <class EdgeDescriptor>
   int seam_rotation(EdgeDescriptor e) const { return m_edge_rotation[get(m_edge_index, e)]; }
+  /// restricts the maps to a subspace `y = N z` of the free unknowns (constraints other than the
+  /// seams': feature curves on iso-lines, `compute_iso_line_subspace()`); `build()` lifts it.
+  /// `x = T y` stays the map; the pipeline's layout and optimizer keep `y` in the subspace.
+  void restrict_to(Linear_subspace subspace) { m_subspace = std::move(subspace); }
+  /// returns the subspace (the whole space unless `restrict_to()` was called)
+  const Linear_subspace& subspace() const { return m_subspace; }
+  /// returns whether the space is restricted to a proper subspace
+  bool is_restricted() const { return !m_subspace.is_whole_space(); }
   /// returns the Euler characteristic of the cut mesh (1 for a disk)
   int euler_characteristic() const { return m_euler; }
   /// returns the number of border loops of the cut mesh (1 for a disk)
@@ -442,6 +453,7 @@ private:
   typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::size_t>>::const_type m_edge_index;
   std::vector<Terms> m_terms;
   Sparse_matrix m_T;
+  Linear_subspace m_subspace;
   double m_seconds = 0.;
   std::string m_message;
 };

@@ -24,6 +24,7 @@
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Stage_maps.h>
+#include <CGAL/Shear_seamless_parameterization/Subspace_problem.h>
 #include <CGAL/Shear_seamless_parameterization/check_input.h>
 #include <CGAL/Shear_seamless_parameterization/distortion.h>
 #include <CGAL/Shear_seamless_parameterization/internal/pipeline_helpers.h>
@@ -341,7 +342,14 @@ private:
   {
     Seamless_objective<TriangleMesh, E, Concurrency_tag> objective(problem, energy);
     Newton_optimizer<E, Solver_traits> newton(m_options.newton);
-    return newton.minimize(objective, y, visitor);
+    if(!problem.space().is_restricted()) return newton.minimize(objective, y, visitor);
+    // feature iso-lines: Newton in the subspace z, y = N z
+    const Linear_subspace& subspace = problem.space().subspace();
+    Subspace_problem<Seamless_objective<TriangleMesh, E, Concurrency_tag>> on_subspace(objective, subspace);
+    Eigen::VectorXd z = subspace.z(y);
+    const Newton_report report = newton.minimize(on_subspace, z, visitor);
+    y = subspace.y(z);
+    return report;
   }
 
   Error_code logged_check_input(const TriangleMesh& tm, Parameterization_report& r, std::string* message) const
@@ -552,6 +560,17 @@ private:
     problem.reset(new Seamless_problem<TriangleMesh>(tm, space));
     r.space_seconds = phase.end(std::to_string(r.seam_wedges) + " UV corners, " + std::to_string(problem->dimension()) +
                                 " unknowns");
+    if(options.feature_iso_lines && fo.align_to_features && sharp_edges > 0 && !given_start && !field_from_start)
+    {
+      phase.start("feature iso-lines");
+      Linear_subspace subspace;
+      compute_iso_line_subspace(tm, *problem, w.features, subspace, &r.iso_lines);
+      space.restrict_to(std::move(subspace));
+      r.space_seconds += phase.end(std::to_string(r.iso_lines.constrained_edges) + " of " +
+                                   std::to_string(r.iso_lines.feature_edges) + " feature edges, " +
+                                   std::to_string(space.subspace().dimension()) + " unknowns left" +
+                                   (r.iso_lines.message.empty() ? std::string() : "; " + r.iso_lines.message));
+    }
 
     if(given_start)
     {

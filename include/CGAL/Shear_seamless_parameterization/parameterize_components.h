@@ -200,6 +200,12 @@ Error_code parameterize_each_component(SurfaceMesh& tm, CornerUVMap corner_uv,
     c.field.cones += pr.field.cones;
     c.field.constrained_faces += pr.field.constrained_faces;
     c.cut.seam_edges += pr.cut.seam_edges;
+    c.iso_lines.feature_edges += pr.iso_lines.feature_edges;
+    c.iso_lines.constrained_edges += pr.iso_lines.constrained_edges;
+    c.iso_lines.u_constant_edges += pr.iso_lines.u_constant_edges;
+    c.iso_lines.misaligned_edges += pr.iso_lines.misaligned_edges;
+    c.iso_lines.corner_conflicts += pr.iso_lines.corner_conflicts;
+    c.iso_lines.released_curves += pr.iso_lines.released_curves;
     c.seam_wedges += pr.seam_wedges;
     c.layout.flipped_after_poisson += pr.layout.flipped_after_poisson;
     c.layout.flipped_after_stiffening += pr.layout.flipped_after_stiffening;

@@ -1,0 +1,145 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_SUBSPACE_PROBLEM_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_SUBSPACE_PROBLEM_H
+
+// A NewtonProblem restricted to a linear subspace y = N z of its unknowns: how constraints
+// that are not seam constraints (feature curves on iso-lines, real-valued and so outside the
+// complex elimination of Seamless_space) enter the optimizer without a penalty.
+
+#include <CGAL/Shear_seamless_parameterization/Linear_subspace.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+namespace internal {
+
+// lower triangle of A (square), compressed
+inline Eigen::SparseMatrix<double> lower_part(const Eigen::SparseMatrix<double>& A)
+{
+  Eigen::SparseMatrix<double> L = A.triangularView<Eigen::Lower>();
+  L.makeCompressed();
+  return L;
+}
+
+} // namespace internal
+
+/// \ingroup PkgShearSeamlessParameterizationOptimizer
+/// A model of `NewtonProblem`: `Problem` (a `NewtonProblem`, e.g. a `Seamless_objective`) on the
+/// subspace `y = N z` of a `Linear_subspace`. Gradient `N^T g`, Hessian `N^T H N` (PSD where `H`
+/// is), the step bound and the change norm of `N p`. The Hessian's pattern is fixed (that of
+/// `N^T P N` for the problem's pattern `P`), so the solver's analysis is done once.
+template <class Problem>
+class Subspace_problem
+{
+public:
+  /// `Eigen::SparseMatrix<double>`
+  typedef Eigen::SparseMatrix<double> Matrix;
+  /// `Eigen::VectorXd`
+  typedef Eigen::VectorXd Vector;
+
+  /// wraps `problem` (kept by reference) on `subspace` (kept by reference)
+  Subspace_problem(Problem& problem, const Linear_subspace& subspace)
+    : m_problem(problem), m_subspace(subspace), m_Nt(subspace.N.transpose())
+  {
+    Matrix ones = problem.pattern();
+    for(Eigen::Index k = 0; k < ones.nonZeros(); ++k) ones.valuePtr()[k] = 1.;
+    m_pattern = reduce(ones);
+  }
+
+  /// returns `dim(z)`
+  std::size_t dimension() const { return m_subspace.dimension(); }
+  /// returns the Hessian's pattern (lower triangle)
+  const Matrix& pattern() const { return m_pattern; }
+  /// returns the energy at `N z`
+  double energy(const Vector& z) const { return m_problem.energy(m_subspace.y(z)); }
+  /// returns the energy at `N z`, its gradient and Hessian in `z`
+  double evaluate(const Vector& z, Vector& gradient, Matrix& hessian, Eigenvalue_filter filter, double regularization)
+  {
+    const double e = m_problem.evaluate(m_subspace.y(z), m_g, m_H, filter, regularization);
+    gradient = m_Nt * m_g;
+    hessian = reduce(m_H);
+    return e;
+  }
+  /// same, with the exact Hessian (when `Problem` has `evaluate_with_exact()`; else it
+  /// evaluates twice)
+  double evaluate_with_exact(const Vector& z, Vector& gradient, Matrix& hessian, Matrix& exact_hessian,
+                             Eigenvalue_filter filter, double regularization)
+  {
+    const Vector y = m_subspace.y(z);
+    double e = 0.;
+    if constexpr(internal::has_evaluate_with_exact<std::decay_t<Problem>>::value)
+      e = m_problem.evaluate_with_exact(y, m_g, m_H, m_H_exact, filter, regularization);
+    else
+    {
+      Vector g_exact;
+      m_problem.evaluate(y, g_exact, m_H_exact, Eigenvalue_filter::None, regularization);
+      e = m_problem.evaluate(y, m_g, m_H, filter, regularization);
+    }
+    gradient = m_Nt * m_g;
+    hessian = reduce(m_H);
+    exact_hessian = reduce(m_H_exact);
+    return e;
+  }
+  /// returns the largest valid step along `p` (in `z`) from `z`
+  double max_step(const Vector& z, const Vector& p, double t_max) const
+  {
+    return m_problem.max_step(m_subspace.y(z), m_subspace.y(p), t_max);
+  }
+  /// returns the norm of the change `N p`
+  double change_norm(const Vector& p) const { return m_problem.change_norm(m_subspace.y(p)); }
+  /// returns whether the problem is scale invariant (the subspace is linear: so is the restriction)
+  bool scale_invariant() const
+  {
+    if constexpr(internal::has_scale_invariance<std::decay_t<Problem>>::value)
+      return m_problem.scale_invariant();
+    else
+      return false;
+  }
+
+private:
+  // lower triangle of N^T H N, H given by its lower triangle, written into m_pattern's pattern
+  Matrix reduce(const Matrix& H_lower) const
+  {
+    const Matrix H = H_lower.template selfadjointView<Eigen::Lower>();
+    Matrix R = internal::lower_part(Matrix(m_Nt * H * m_subspace.N));
+    if(m_pattern.nonZeros() == 0) return R;  // building the pattern
+    // the product's structure can lose entries that cancel: scatter into the fixed pattern
+    Matrix out = m_pattern;
+    for(Eigen::Index k = 0; k < out.nonZeros(); ++k) out.valuePtr()[k] = 0.;
+    for(Eigen::Index c = 0; c < R.outerSize(); ++c)
+    {
+      const int* begin = out.innerIndexPtr() + out.outerIndexPtr()[c];
+      const int* end = out.innerIndexPtr() + out.outerIndexPtr()[c + 1];
+      for(Matrix::InnerIterator it(R, c); it; ++it)
+      {
+        const int* pos = std::lower_bound(begin, end, int(it.row()));
+        if(pos != end && *pos == int(it.row())) out.valuePtr()[pos - out.innerIndexPtr()] = it.value();
+      }
+    }
+    return out;
+  }
+
+  Problem& m_problem;
+  const Linear_subspace& m_subspace;
+  Matrix m_Nt;
+  Matrix m_pattern;
+  Vector m_g;
+  Matrix m_H, m_H_exact;
+};
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_SUBSPACE_PROBLEM_H
