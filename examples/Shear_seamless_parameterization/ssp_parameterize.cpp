@@ -352,8 +352,12 @@ struct Program
     std::cout << ", genus " << r.topology.genus << ", " << r.topology.boundary_loops << " boundary loops\n";
     for(const std::string& note : read_notes) std::cout << "input       " << note << "\n";
     std::cout << "field       " << r.field.cones << " cones, " << r.field.constrained_faces << " faces aligned to features/boundary\n"
-              << "cut         " << r.cut.seam_edges << " seam edges, " << r.seam_wedges << " UV vertices\n"
-              << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
+              << "cut         " << r.cut.seam_edges << " seam edges, " << r.seam_wedges << " UV vertices\n";
+    if(r.iso_lines.feature_edges > 0)
+      std::cout << "iso-lines   " << r.iso_lines.constrained_edges << " of " << r.iso_lines.feature_edges
+                << " feature edges (not aligned with the field " << r.iso_lines.misaligned_edges << ", at acute corners "
+                << r.iso_lines.corner_conflicts << ", curves released " << r.iso_lines.released_curves << ")\n";
+    std::cout << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
               << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling << "\n\n";
     std::cout << "| configuration | theta | tau | k | xi | it | Hess s/it | solve s/it | total s | flipped |\n"
                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";

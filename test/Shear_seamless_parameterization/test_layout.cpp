@@ -923,3 +923,168 @@ TEST(Initial_layout, complex_poisson_solve_equals_the_real_one)
     EXPECT_EQ(s1.flipped_after_stiffening, s2.flipped_after_stiffening) << mesh;
   }
 }
+
+// ---- Feature edges as iso-lines (issue 13, part 1) ----------------------------------------
+
+namespace {
+
+// the feature edges ("e:sharp" of the pipeline) whose UV segment is not axis-aligned to `tol`
+// relative to its length (both sides counted), and the worst such ratio
+struct Feature_alignment
+{
+  std::size_t feature_halfedges = 0, not_aligned = 0;
+  double worst = 0.;
+};
+
+template <class UVMap>
+Feature_alignment feature_alignment(const Mesh& m, UVMap uv, double tol = 1e-9)
+{
+  Feature_alignment a;
+  const auto sharp = m.property_map<Edge, bool>("e:sharp");
+  if(!sharp.second) return a;
+  for(auto e : m.edges())
+    if(sharp.first[e])
+      for(auto h : {m.halfedge(e), m.opposite(m.halfedge(e))})
+      {
+        if(m.is_border(h)) continue;
+        const auto p = uv[m.prev(h)], q = uv[h];
+        const double du = std::abs(q.x() - p.x()), dv = std::abs(q.y() - p.y());
+        const double r = (std::min)(du, dv) / (std::max)(std::hypot(du, dv), 1e-300);
+        ++a.feature_halfedges;
+        if(r > tol) ++a.not_aligned;
+        a.worst = (std::max)(a.worst, r);
+      }
+  return a;
+}
+
+// a 4 x 2 x 2 box whose faces bulge outwards (a subdivided cube stretched along x): its faces
+// are not developable, so a map that is free along the edges does not keep them straight; the
+// edges stay sharp (about 75 degrees between the normals)
+void make_bulged_box(Mesh& m)
+{
+  ssp_test::make_cube(m, 6);
+  for(auto v : m.vertices())
+  {
+    const auto p = m.point(v);
+    double c[3] = {p.x(), p.y(), p.z()};
+    int on_side = 0, axis = 0;
+    for(int i = 0; i < 3; ++i) if(std::abs(std::abs(c[i]) - 1.) < 1e-12) { ++on_side; axis = i; }
+    if(on_side == 1)  // inside a face: outwards by a bump that vanishes on the face's border
+    {
+      double bump = 0.08;
+      for(int i = 0; i < 3; ++i) if(i != axis) bump *= std::sin(M_PI * (c[i] + 1.) / 2.);
+      c[axis] += (c[axis] > 0. ? bump : -bump);
+    }
+    m.point(v) = Kernel::Point_3(2. * c[0], c[1], c[2]);
+  }
+}
+
+SSP::Parameterization_report run_with_features(Mesh& m, bool iso, SSP::Regularizer reg = SSP::Regularizer::Symmetric_Dirichlet)
+{
+  SSP::Parameterization_options o;
+  o.feature_iso_lines = iso;
+  o.regularizer = reg;
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  SSP::Parameterization_report r;
+  EXPECT_EQ(SSP::parameterize(m, uv, o, &r), SSP::OK) << r.message;
+  return r;
+}
+
+void expect_features_are_iso_lines(const std::string& file, std::size_t max_skipped)
+{
+  Mesh m;
+  std::string message;
+  ASSERT_EQ(SSP::read_triangle_mesh(file, m, SSP::Read_options(), nullptr, &message), SSP::OK) << message;
+  const SSP::Parameterization_report r = run_with_features(m, true);
+  const auto uv = m.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  const Feature_alignment a = feature_alignment(m, uv);
+  const std::size_t skipped = r.iso_lines.misaligned_edges + r.iso_lines.corner_conflicts;
+  EXPECT_GT(r.iso_lines.feature_edges, 0u) << file;
+  EXPECT_EQ(r.iso_lines.constrained_edges + skipped, r.iso_lines.feature_edges) << file;
+  EXPECT_LE(skipped, max_skipped) << file;
+  EXPECT_EQ(r.iso_lines.released_curves, 0u) << file << ": " << r.iso_lines.message;
+  // every constrained edge is axis-aligned (both sides: 2 halfedges per edge, 1 on the border)
+  EXPECT_LE(a.not_aligned, 2 * skipped) << file << " worst " << a.worst;
+  EXPECT_EQ(r.flipped_faces, 0u) << file;
+  EXPECT_LT(r.seam_residual, 1e-12) << file;
+}
+
+} // namespace
+
+TEST(Feature_iso_lines, box_edges_are_iso_lines_exactly_and_only_with_the_option)
+{
+  Mesh iso_mesh, free_mesh;
+  make_bulged_box(iso_mesh);
+  make_bulged_box(free_mesh);
+  const SSP::Parameterization_report iso = run_with_features(iso_mesh, true);
+  const SSP::Parameterization_report free = run_with_features(free_mesh, false);
+  // 12 box edges of 6 segments, every one constrained (the corners are cones of index 1: the
+  // three curves at a corner meet at 90 degrees in UV)
+  EXPECT_EQ(iso.iso_lines.feature_edges, 72u);
+  EXPECT_EQ(iso.iso_lines.constrained_edges, 72u);
+  EXPECT_EQ(iso.field.cones, 8u);
+  const Feature_alignment a = feature_alignment(iso_mesh, iso_mesh.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first);
+  const Feature_alignment b = feature_alignment(free_mesh, free_mesh.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first);
+  EXPECT_EQ(a.feature_halfedges, 144u);
+  EXPECT_EQ(a.not_aligned, 0u) << a.worst;
+  EXPECT_GT(b.worst, 1e-4) << "the free map keeps the box edges straight: the test would not see the constraints";
+  EXPECT_EQ(free.iso_lines.constrained_edges, 0u);
+  EXPECT_EQ(iso.flipped_faces, 0u);
+  EXPECT_LT(iso.seam_residual, 1e-12);
+}
+
+TEST(Feature_iso_lines, fandisk_feature_curves_are_iso_lines)
+{
+  expect_features_are_iso_lines(ssp_test::demo_dir() + "/fandisk.off", 3);
+}
+
+TEST(Feature_iso_lines, shared_cad_meshes)
+{
+  if(!have_shared()) GTEST_SKIP();
+  for(const char* f : {"couplingdown.off", "mech-holes-shark.off", "rocker-arm2500.obj"})
+    expect_features_are_iso_lines(shared_dir + "/" + f, 8);
+}
+
+TEST(Feature_iso_lines, subspace_problem_derivatives_match_finite_differences)
+{
+  Mesh m;
+  make_bulged_box(m);
+  ssp_test::Pipeline p(m, ssp_test::Pipeline::Layout);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  auto sharp = m.add_property_map<Edge, bool>("e:test_sharp", false).first;
+  const std::size_t n_sharp = SSP::detect_sharp_edges(m, 60., sharp);
+  ASSERT_EQ(n_sharp, 72u);
+  SSP::Linear_subspace sub;
+  SSP::Iso_line_report rep;
+  SSP::compute_iso_line_subspace(m, *p.problem, sharp, sub, &rep);
+  EXPECT_EQ(rep.removed_unknowns + sub.dimension(), std::size_t(p.problem->dimension()));
+  EXPECT_GT(rep.removed_unknowns, 0u);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  SSP::Seamless_objective<Mesh, Energy> objective(*p.problem, Energy({10., 1.}));
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> reduced(objective, sub);
+  // a point of the subspace near the layout: z of the layout (which is not in the subspace),
+  // so that every y = N z keeps the constraints exactly
+  const Eigen::VectorXd z = sub.z(p.y);
+  EXPECT_LT(sub.residual(sub.y(z)), 1e-14);
+  Eigen::VectorXd g;
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>>::Matrix H;
+  const double e = reduced.evaluate(z, g, H, SSP::Eigenvalue_filter::None, 0.);
+  ASSERT_TRUE(std::isfinite(e));
+  const Eigen::MatrixXd Hd = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>();
+  const double h = 1e-6 * z.cwiseAbs().maxCoeff();
+  double worst_g = 0., worst_h = 0.;
+  for(Eigen::Index k = 0; k < z.size(); k += 7)
+  {
+    Eigen::VectorXd zp = z, zm = z;
+    zp[k] += h;
+    zm[k] -= h;
+    worst_g = (std::max)(worst_g, std::abs((reduced.energy(zp) - reduced.energy(zm)) / (2. * h) - g[k]));
+    Eigen::VectorXd gp, gm;
+    SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>>::Matrix Hp, Hm;
+    reduced.evaluate(zp, gp, Hp, SSP::Eigenvalue_filter::None, 0.);
+    reduced.evaluate(zm, gm, Hm, SSP::Eigenvalue_filter::None, 0.);
+    worst_h = (std::max)(worst_h, ((gp - gm) / (2. * h) - Hd.col(k)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_g, 1e-5 * (1. + g.cwiseAbs().maxCoeff()));
+  EXPECT_LT(worst_h, 1e-4 * (1. + Hd.cwiseAbs().maxCoeff()));
+}

@@ -138,7 +138,7 @@ case_pictures_image_size_and_view() {
 
 case_help_lists_every_option() {
   "$P" --help > help.txt || fail "--help failed"
-  for o in -o --energy --shear-weight --json --max-iterations --compare --quiet --repair --feature-edges \
+  for o in -o --energy --shear-weight --json --max-iterations --compare --quiet --repair --feature-edges --features --feature-angle \
            --checkerboard --theta-map --uv-layout --figure --image-size --view; do
     grep -q -- "$o" help.txt || fail "--help does not list $o"
   done
@@ -392,6 +392,26 @@ case_field_and_cut_options() {
 }
 
 # ---- with ../shared ------------------------------------------------------------------------
+
+case_features_iso_align_off_and_feature_angle() {
+  F="$DEMO/fandisk.off"
+  for m in iso align off; do
+    "$P" "$F" --max-iterations 0 --features $m --json $m.json > $m.txt 2> /dev/null || fail "--features $m failed"
+  done
+  iso_edges() { json "$1" "j['runs'][0]['iso_line_edges']"; }
+  aligned() { sed -n 's/^field .* \([0-9]*\) faces aligned.*/\1/p' "$1"; }
+  [ "$(iso_edges iso.json)" -gt 600 ] || fail "--features iso: $(iso_edges iso.json) iso-line edges on fandisk"
+  [ "$(iso_edges align.json)" = 0 ] || fail "--features align still constrains the map"
+  [ "$(aligned align.txt)" -gt 0 ] || fail "--features align does not align the field"
+  [ "$(aligned off.txt)" = 0 ] || fail "--features off still aligns the field: $(aligned off.txt)"
+  [ "$(json iso.json "j['options']['features']")" = iso ] || fail "options.features not in the JSON"
+  "$P" "$F" --max-iterations 0 --feature-angle 20 --json a20.json > /dev/null 2>&1 || fail "--feature-angle 20 failed"
+  "$P" "$F" --max-iterations 0 --feature-angle 100 --json a100.json > /dev/null 2>&1 || fail "--feature-angle 100 failed"
+  [ "$(iso_edges a20.json)" -gt "$(iso_edges iso.json)" ] || fail "--feature-angle 20 did not add feature edges"
+  [ "$(iso_edges a100.json)" -lt "$(iso_edges iso.json)" ] || fail "--feature-angle 100 did not remove feature edges"
+  refused "$P" "$F" --features some
+  refused "$P" "$F" --feature-angle 200
+}
 
 case_shared_camelhead_flip_free() {
   "$P" "$SHARED/camelhead.off" --quiet > out.txt || fail "failed"
