@@ -57,6 +57,18 @@ struct Read_options
   /// (`ERROR_CANNOT_READ_FILE`, naming the line). Off (the default), `vt` are counted and
   /// ignored. Other formats have no texture coordinates (a note says so).
   bool read_texture_coordinates = false;
+  /// weld the vertices that are at the same position (within `weld_tolerance`) before the mesh
+  /// is built: the common layout of a mesh with a UV map in which every vertex has one `vt`
+  /// and the vertices are duplicated along the seams (the file's surface is cut open along
+  /// them). The faces then share the welded vertices, and the corner UVs (with
+  /// `read_texture_coordinates`) stay per corner, so the map's seams are found again from the
+  /// UVs (`seams_from_corner_uv()`). The welded-away vertices keep their numbers in the OBJ
+  /// output (as vertices no face uses, see `Read_report::vertices_not_in_mesh`); polylines
+  /// follow the welding. Counted in `Read_report::welded_vertices`, described in a note.
+  bool weld_vertices = false;
+  /// the distance below which `weld_vertices` welds two vertices, relative to the diagonal of
+  /// the bounding box of the vertices used by faces (0: identical coordinates only)
+  double weld_tolerance = 1e-9;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationIO
@@ -89,6 +101,8 @@ struct Read_report
   std::size_t split_faces = 0;             ///< repair: faces pinched at a repeated vertex, split
   std::size_t duplicated_vertices = 0;     ///< repair: vertex copies made to cut non-manifold edges and vertices
   std::size_t degenerate_faces_removed = 0; ///< repair: degenerate triangles removed (collapses, flips)
+  /// vertices welded to another vertex at the same position (`Read_options::weld_vertices`)
+  std::size_t welded_vertices = 0;
   std::size_t input_texture_coordinates = 0; ///< OBJ `vt` records in the file
   /// faces of the file without a `vt` index at every corner (counted with
   /// `Read_options::read_texture_coordinates` only)

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -123,6 +124,66 @@ std::size_t repair_degenerate_triangles(SurfaceMesh& tm, std::size_t& remaining)
     if(is_degenerate_triangle(tm, f)) ++remaining;
   if(tm.has_garbage()) tm.collect_garbage();
   return operations;
+}
+
+// The vertex each used point is welded to (itself if none): the first point in input order
+// within `tolerance` (absolute) of it, found on a hash grid of cells of that size; 0 compares
+// coordinates exactly. Returns the number of welded points.
+inline std::size_t weld_points(const std::vector<std::array<double, 3>>& points, const std::vector<char>& used,
+                               double tolerance, std::vector<std::size_t>& representative)
+{
+  const std::size_t n = points.size();
+  representative.resize(n);
+  std::iota(representative.begin(), representative.end(), std::size_t(0));
+  std::array<double, 3> lo{{0, 0, 0}};
+  bool first = true;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!used[i]) continue;
+    for(int c = 0; c < 3; ++c) lo[c] = first ? points[i][c] : (std::min)(lo[c], points[i][c]);
+    first = false;
+  }
+  std::size_t welded = 0;
+  typedef std::array<long long, 3> Cell;
+  std::map<Cell, std::vector<std::size_t>> grid;
+  auto cell_of = [&](const std::array<double, 3>& p) {
+    Cell c;
+    for(int k = 0; k < 3; ++k) c[k] = tolerance > 0. ? (long long)(std::floor((p[k] - lo[k]) / tolerance)) : 0;
+    return c;
+  };
+  std::map<std::array<double, 3>, std::size_t> exact;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!used[i]) continue;
+    if(!(tolerance > 0.))
+    {
+      const auto it = exact.emplace(points[i], i);
+      if(!it.second) { representative[i] = representative[it.first->second]; ++welded; }
+      continue;
+    }
+    const Cell c = cell_of(points[i]);
+    std::size_t found = std::size_t(-1);
+    for(long long dx = -1; dx <= 1; ++dx)
+      for(long long dy = -1; dy <= 1; ++dy)
+        for(long long dz = -1; dz <= 1; ++dz)
+        {
+          const auto it = grid.find(Cell{{c[0] + dx, c[1] + dy, c[2] + dz}});
+          if(it == grid.end()) continue;
+          for(std::size_t j : it->second)
+          {
+            const double d = std::hypot(points[i][0] - points[j][0], points[i][1] - points[j][1], points[i][2] - points[j][2]);
+            if(d <= tolerance && j < found) found = j;
+          }
+        }
+    if(found != std::size_t(-1))
+    {
+      representative[i] = representative[found];
+      ++welded;
+    }
+    else
+      grid[c].push_back(i);
+  }
+  return welded;
 }
 
 inline std::string join_notes(const std::vector<std::string>& notes)
@@ -275,6 +336,37 @@ Error_code read_triangle_mesh(const std::string& filename, SurfaceMesh& tm, cons
     if(r.isolated_vertices > 0)
       r.notes.push_back(internal::count_of(r.isolated_vertices, "isolated vertex", "isolated vertices") +
                         " (used by no face) ignored; they keep their numbers in the OBJ output");
+  }
+
+  // 1b. vertices duplicated along seams, welded (their corner UVs stay per corner)
+  if(options.weld_vertices)
+  {
+    std::vector<char> used(soup.points.size(), 0);
+    for(const auto& p : soup.polygons)
+      for(std::size_t v : p) used[v] = 1;
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    bool first = true;
+    for(std::size_t i = 0; i < soup.points.size(); ++i)
+      if(used[i])
+        for(int c = 0; c < 3; ++c)
+        {
+          lo[c] = first ? soup.points[i][c] : (std::min)(lo[c], soup.points[i][c]);
+          hi[c] = first ? soup.points[i][c] : (std::max)(hi[c], soup.points[i][c]);
+          if(c == 2) first = false;
+        }
+    const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    const double tolerance = (std::max)(0., options.weld_tolerance) * (std::isfinite(diagonal) ? diagonal : 0.);
+    std::vector<std::size_t> representative;
+    r.welded_vertices = internal::weld_points(soup.points, used, tolerance, representative);
+    for(auto& p : soup.polygons)
+      for(std::size_t& v : p) v = representative[v];
+    for(auto& l : soup.polylines)
+      for(std::size_t& v : l) v = representative[v];
+    std::ostringstream o;
+    o << internal::count_of(r.welded_vertices, "vertex", "vertices") << " welded to a vertex at the same position (within "
+      << options.weld_tolerance << " of the bounding box diagonal"
+      << (keep_texture ? "; the texture coordinates stay per face corner)" : ")");
+    r.notes.push_back(o.str());
   }
 
   // 2. clean, orient, check, triangulate
