@@ -44,6 +44,12 @@ struct Cross_field_options
   /// maximal number of inverse power iterations for the unconstrained smoothest field (it stops
   /// earlier, when the Rayleigh quotient changes by less than 1e-3 relative)
   int power_iterations = 50;
+  /// merge nearby cones (the post-processing of the paper's curvature-aligned fields, Fig. 11):
+  /// pairs of interior cones of opposite signs closer than this distance (along mesh edges,
+  /// relative to the diagonal of the bounding box) are cancelled by `merge_nearby_cones()`,
+  /// which the pipeline calls after `compute_matchings_and_cones()`; 0 (the default) switches
+  /// it off. Meant for curvature-aligned fields, whose noise makes many close dipoles.
+  double cone_merge_distance = 0.;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationField
@@ -69,6 +75,8 @@ struct Cross_field_statistics
   /// around the torus's generator loops when that path leaves the field with holonomy)
   std::size_t cancelled_torus_cone_pairs = 0;
   double matching_seconds = 0.;       ///< time of matchings and cones
+  /// pairs of opposite cones cancelled by `merge_nearby_cones()` (`Cross_field_options::cone_merge_distance`)
+  std::size_t merged_cone_pairs = 0;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationField
@@ -671,6 +679,309 @@ Error_code compute_cone_indices(const TriangleMesh& tm, FaceAngleMap face_angle,
     statistics->max_boundary_index_residual = st.max_boundary_index_residual;
   }
   return realizable ? OK : ERROR_INVALID_FIELD;
+}
+
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// What `merge_nearby_cones()` did.
+struct Cone_merge_report
+{
+  std::size_t cones_before = 0;        ///< cones of the input field
+  std::size_t cones_after = 0;         ///< cones of the result
+  std::size_t merged_pairs = 0;        ///< quarter turns of index cancelled between a positive and a negative cone
+  /// the longest path along which a pair was cancelled, relative to the bounding box diagonal
+  double longest_path = 0.;
+  /// interior edges where the re-solved angles round to another matching than the one kept
+  /// (`compute_matchings_and_cones()` would not give these matchings back; the pipeline uses
+  /// the matchings as they are, so this is information only)
+  std::size_t edges_rounding_differently = 0;
+  double max_angle_residual = 0.;      ///< largest `|a_g - a_f - t_e - m_e pi/2|` of the result
+  double seconds = 0.;                 ///< time of the merge
+};
+
+/// \ingroup PkgShearSeamlessParameterizationField
+/// merges nearby cones of a cross field given with its matchings and cones (as
+/// `compute_matchings_and_cones()` writes them): the post-processing of the paper's
+/// curvature-aligned fields (Fig. 11, "merging nearby cones; the cost is increased distortion").
+///
+/// A positive and a negative interior cone whose distance along the mesh edges is below
+/// `distance` times the bounding box diagonal are cancelled, closest pairs first: one quarter
+/// turn of index is moved from the positive cone to the negative one along a shortest path of
+/// interior edges, by lowering the matching of every path edge by one (each inner vertex of
+/// the path keeps its index); repeated until no such pair is left (a cone of index 2 can
+/// cancel twice). Cones of the same sign are not merged into one of a higher index (a valence
+/// 2 or 6 singularity costs more distortion than two valence 3 or 5 ones), and on a closed
+/// torus no pair is cancelled that would leave two cones or fewer (entry 21 of the design
+/// notes: such fields may have no seamless map).
+///
+/// The field would then turn by a quarter across every path edge. So the face angles are
+/// solved again with the new matchings fixed: the angles `a` minimize
+/// `sum_e w_e (a_g - a_f - t_e - m_e pi/2)^2 + mu sum_f (A_f / mean area) (a_f - a0_f)^2`
+/// (`w_e` the weights of `compute_cross_field()`, `a0` the input angles, `mu` = 0.01: the
+/// quarter turn spreads over about ten faces around the path, and the field stays as it was
+/// away from it), with the faces that have a boundary edge or an edge of `constrained_edge`
+/// fixed (boundary and feature alignment are kept exactly). The angles are then brought back
+/// into `[-pi/4, pi/4]` with the matchings changed accordingly; `compute_cone_indices()` on
+/// the result gives `cone_index` back (checked).
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+/// \tparam FaceAngleMap a `ReadWritePropertyMap` from faces to `double`
+/// \tparam EdgeMatchingMap a `ReadWritePropertyMap` from edges to `int` (0..3)
+/// \tparam VertexIndexMap a `ReadWritePropertyMap` from vertices to `int`
+/// \tparam EdgeIsConstrainedMap a `ReadablePropertyMap` from edges to `bool` (e.g. the sharp edges)
+/// \param tm the mesh
+/// \param face_angle the field, replaced by the merged one (where a pair was merged)
+/// \param matching the matchings, replaced
+/// \param cone_index the cones, replaced
+/// \param constrained_edge faces with such an edge keep their angle
+/// \param distance the largest distance of a merged pair, relative to the bounding box diagonal
+/// \param report if not null, receives what was done
+/// \return `OK`, `ERROR_INVALID_FIELD` (a non-finite angle, or cones that do not follow from the
+///         matchings) or `ERROR_SOLVER_FAILED`
+template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class VertexIndexMap, class EdgeIsConstrainedMap>
+Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, EdgeMatchingMap matching,
+                              VertexIndexMap cone_index, EdgeIsConstrainedMap constrained_edge, double distance,
+                              Cone_merge_report* report = nullptr)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  Cone_merge_report local;
+  Cone_merge_report& r = report != nullptr ? *report : local;
+  r = Cone_merge_report();
+  const auto vpm = get(CGAL::vertex_point, tm);
+  internal::Mesh_indexing<TriangleMesh> idx(tm);
+  internal::Face_geometry<TriangleMesh, decltype(vpm)> geo(idx, vpm);
+  const double quarter = M_PI / 2.;
+  const std::size_t nv = idx.vertex_list.size(), nf = idx.face_list.size();
+  auto finish = [&](Error_code code) {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return code;
+  };
+  // angles, lifted matchings (per halfedge, crossing from face(h) to face(opposite(h))), indices
+  std::vector<double> a0(nf);
+  for(std::size_t fi = 0; fi < nf; ++fi)
+  {
+    a0[fi] = get(face_angle, idx.face_list[fi]);
+    if(!std::isfinite(a0[fi])) return finish(ERROR_INVALID_FIELD);
+  }
+  std::vector<int> k(idx.halfedge_list.size(), 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    if(is_border(h, tm) || is_border(o, tm)) continue;
+    const double d = a0[idx.f(face(o, tm))] - a0[idx.f(face(h, tm))] - geo.transport[idx.h(h)];
+    const int m0 = ((int(get(matching, e)) % 4) + 4) % 4;
+    k[idx.h(h)] = m0 + 4 * int(std::lround((d / quarter - m0) / 4.));
+    k[idx.h(o)] = -k[idx.h(h)];
+  }
+  std::vector<int> index_of(nv, 0);
+  for(std::size_t vi = 0; vi < nv; ++vi)
+  {
+    index_of[vi] = int(get(cone_index, idx.vertex_list[vi]));
+    if(index_of[vi] != 0) ++r.cones_before;
+  }
+  r.cones_after = r.cones_before;
+  // the bounding box diagonal, and whether the mesh is a closed torus
+  double diagonal = 0.;
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for(auto v : idx.vertex_list)
+    {
+      const auto& p = get(vpm, v);
+      const Eigen::Vector3d q(p.x(), p.y(), p.z());
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    if(nv > 0) diagonal = (hi - lo).norm();
+  }
+  bool has_border = false;
+  for(auto v : idx.vertex_list) has_border = has_border || static_cast<bool>(is_border(v, tm));
+  const long chi = long(nv) - long(idx.edge_list.size()) + long(nf);
+  const bool closed_torus = !has_border && chi == 0;
+  const double radius = distance * diagonal;
+  if(!(radius > 0.) || r.cones_before < 2) return finish(OK);
+  auto interior = [&](std::size_t vi) { return !is_border(idx.vertex_list[vi], tm); };
+
+  // Dijkstra over interior edges from `from`, up to `radius`; `pred` holds the halfedge into each vertex reached
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<halfedge_descriptor> pred(nv, boost::graph_traits<TriangleMesh>::null_halfedge());
+  std::vector<std::size_t> touched;
+  auto search = [&](std::size_t from, std::vector<std::size_t>& reached) {
+    for(std::size_t vi : touched) { dist[vi] = std::numeric_limits<double>::infinity(); pred[vi] = boost::graph_traits<TriangleMesh>::null_halfedge(); }
+    touched.clear();
+    reached.clear();
+    typedef std::pair<double, std::size_t> Item;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    dist[from] = 0.;
+    touched.push_back(from);
+    queue.push(Item(0., from));
+    while(!queue.empty())
+    {
+      const Item it = queue.top();
+      queue.pop();
+      if(it.first > dist[it.second]) continue;
+      reached.push_back(it.second);
+      for(auto h : CGAL::halfedges_around_source(idx.vertex_list[it.second], tm))
+      {
+        if(is_border(edge(h, tm), tm)) continue;
+        const std::size_t wi = idx.v(target(h, tm));
+        const double d = it.first + geo.edge_length[idx.e(edge(h, tm))];
+        if(d <= radius && d < dist[wi])
+        {
+          if(!std::isfinite(dist[wi])) touched.push_back(wi);
+          dist[wi] = d;
+          pred[wi] = h;
+          queue.push(Item(d, wi));
+        }
+      }
+    }
+  };
+  std::vector<std::size_t> reached;
+  bool changed = true;
+  while(changed)
+  {
+    changed = false;
+    // every pair (positive, negative) within the radius, closest first
+    std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> pairs;
+    for(std::size_t p = 0; p < nv; ++p)
+    {
+      if(index_of[p] <= 0 || !interior(p)) continue;
+      search(p, reached);
+      for(std::size_t n : reached)
+        if(index_of[n] < 0 && interior(n)) pairs.push_back(std::make_pair(dist[n], std::make_pair(p, n)));
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for(const auto& c : pairs)
+    {
+      const std::size_t p = c.second.first, n = c.second.second;
+      if(index_of[p] <= 0 || index_of[n] >= 0) continue;
+      const std::size_t after = r.cones_after - (index_of[p] == 1 ? 1 : 0) - (index_of[n] == -1 ? 1 : 0);
+      if(closed_torus && after <= 2) continue;
+      search(p, reached);
+      if(!std::isfinite(dist[n])) continue;
+      for(std::size_t vi = n; vi != p; vi = idx.v(source(pred[vi], tm)))
+      {
+        const halfedge_descriptor h = pred[vi];  // from source (index - 1) to target (index + 1)
+        k[idx.h(h)] -= 1;
+        k[idx.h(opposite(h, tm))] += 1;
+      }
+      --index_of[p];
+      ++index_of[n];
+      r.cones_after = after;
+      ++r.merged_pairs;
+      r.longest_path = (std::max)(r.longest_path, diagonal > 0. ? dist[n] / diagonal : 0.);
+      changed = true;
+    }
+  }
+  if(r.merged_pairs == 0) return finish(OK);
+
+  // the angles again, with the matchings fixed
+  std::vector<char> fixed(nf, 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const bool border = is_border(h, tm) || is_border(o, tm);
+    if(!border && !get(constrained_edge, e)) continue;
+    if(!is_border(h, tm)) fixed[idx.f(face(h, tm))] = 1;
+    if(!is_border(o, tm)) fixed[idx.f(face(o, tm))] = 1;
+  }
+  std::vector<std::size_t> unknown(nf, std::size_t(-1));
+  std::size_t nu = 0;
+  for(std::size_t fi = 0; fi < nf; ++fi)
+    if(!fixed[fi]) unknown[fi] = nu++;
+  std::vector<double> a = a0;
+  if(nu > 0)
+  {
+    typedef Eigen::SparseMatrix<double> Matrix;
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(nu));
+    const double mean_area = geo.total_area / double(nf), mu = 0.01;
+    for(std::size_t fi = 0; fi < nf; ++fi)
+      if(!fixed[fi])
+      {
+        const double wa = mu * geo.face_area[fi] / mean_area;
+        triplets.emplace_back(int(unknown[fi]), int(unknown[fi]), wa);
+        rhs[Eigen::Index(unknown[fi])] += wa * a0[fi];
+      }
+    for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+    {
+      const auto e = idx.edge_list[ei];
+      const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+      if(is_border(h, tm) || is_border(o, tm)) continue;
+      const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
+      const double w = geo.edge_length[ei] * geo.edge_length[ei] / (geo.face_area[f] + geo.face_area[g]);
+      const double c = geo.transport[idx.h(h)] + k[idx.h(h)] * quarter;  // a_g - a_f = c
+      const std::size_t uf = unknown[f], ug = unknown[g];
+      if(uf != std::size_t(-1)) { triplets.emplace_back(int(uf), int(uf), w); rhs[Eigen::Index(uf)] -= w * c; }
+      if(ug != std::size_t(-1)) { triplets.emplace_back(int(ug), int(ug), w); rhs[Eigen::Index(ug)] += w * c; }
+      if(uf != std::size_t(-1) && ug != std::size_t(-1))
+      {
+        triplets.emplace_back(int(uf), int(ug), -w);
+        triplets.emplace_back(int(ug), int(uf), -w);
+      }
+      else if(uf != std::size_t(-1)) rhs[Eigen::Index(uf)] += w * a0[g];
+      else if(ug != std::size_t(-1)) rhs[Eigen::Index(ug)] += w * a0[f];
+    }
+    Matrix A(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SimplicialLDLT<Matrix> solver(A);
+    if(solver.info() != Eigen::Success) return finish(ERROR_SOLVER_FAILED);
+    const Eigen::VectorXd x = solver.solve(rhs);
+    if(solver.info() != Eigen::Success || !x.allFinite()) return finish(ERROR_SOLVER_FAILED);
+    for(std::size_t fi = 0; fi < nf; ++fi)
+      if(!fixed[fi]) a[fi] = x[Eigen::Index(unknown[fi])];
+  }
+  // back into [-pi/4, pi/4]: a face turned by q quarter turns changes the matchings of its edges
+  std::vector<int> turns(nf, 0);
+  for(std::size_t fi = 0; fi < nf; ++fi)
+    if(!fixed[fi])
+    {
+      turns[fi] = int(std::lround(a[fi] / quarter));
+      a[fi] -= turns[fi] * quarter;
+    }
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    if(is_border(h, tm) || is_border(o, tm)) { put(matching, e, 0); continue; }
+    const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
+    const int kh = k[idx.h(h)] - (turns[g] - turns[f]);
+    const double eps = a[g] - a[f] - geo.transport[idx.h(h)] - kh * quarter;
+    r.max_angle_residual = (std::max)(r.max_angle_residual, std::abs(eps));
+    if(std::abs(eps) > quarter / 2.) ++r.edges_rounding_differently;
+    put(matching, e, ((kh % 4) + 4) % 4);
+  }
+  for(std::size_t fi = 0; fi < nf; ++fi) put(face_angle, idx.face_list[fi], a[fi]);
+  // the cones of the result follow from it (checked)
+  std::vector<int> check(nv, 0);
+  {
+    std::vector<double> eps(idx.halfedge_list.size(), 0.);
+    for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+    {
+      const auto e = idx.edge_list[ei];
+      const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+      if(is_border(h, tm) || is_border(o, tm)) continue;
+      const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
+      const int kh = k[idx.h(h)] - (turns[g] - turns[f]);
+      eps[idx.h(h)] = a[g] - a[f] - geo.transport[idx.h(h)] - kh * quarter;
+      eps[idx.h(o)] = -eps[idx.h(h)];
+    }
+    for(std::size_t vi = 0; vi < nv; ++vi)
+    {
+      double real_index = 0.;
+      if(internal::real_vertex_index(tm, idx, geo, eps, idx.vertex_list[vi], real_index))
+        check[vi] = int(std::lround(real_index));
+      else
+        check[vi] = index_of[vi];
+    }
+  }
+  for(std::size_t vi = 0; vi < nv; ++vi)
+  {
+    if(check[vi] != index_of[vi]) return finish(ERROR_INVALID_FIELD);
+    put(cone_index, idx.vertex_list[vi], index_of[vi]);
+  }
+  return finish(OK);
 }
 
 } // namespace Shear_seamless_parameterization
