@@ -12,6 +12,7 @@
 #include <CGAL/Shear_seamless_parameterization/Error_code.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
+#include <CGAL/Shear_seamless_parameterization/distortion.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
 #include <CGAL/Shear_seamless_parameterization/internal/vertex_index.h>
 
@@ -554,6 +555,53 @@ Error_code seamless_space_from_corner_uv(const TriangleMesh& tm, CornerUVMap cor
   }
   if(message != nullptr) *message = get_error_message(OK);
   return OK;
+}
+
+
+/// \ingroup PkgShearSeamlessParameterizationCutting
+/// measures a map given per face corner as the pipeline measures its results (the "before"
+/// of a map whose shear is reduced): the Jacobian of every face (in the order of
+/// `faces(tm)`), scaled by one factor so that the total UV area equals the total surface area
+/// (as `parameterize()` scales its result), and its theta, tau, k and xi. The target frame of
+/// xi is the rotation of each face's own Jacobian (its polar decomposition's rotation, for
+/// `det J > 0`), which is the frame `field_from_corner_uv()` gives the face: xi then says how
+/// far the map is from its own frames, i.e. from a local isometry.
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+/// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point type (see
+///         `seams_from_corner_uv()`)
+/// \param tm the mesh
+/// \param corner_uv the UV of every face corner
+/// \param scale if not null, receives the factor applied to the UVs (1 if the UV area is not
+///        positive: then the map is measured as it is)
+/// \return the distortion report (`flipped_faces` counts the faces with `det J <= 0`)
+template <class TriangleMesh, class CornerUVMap>
+Distortion_report measure_corner_uv_distortion(const TriangleMesh& tm, CornerUVMap corner_uv, double* scale = nullptr)
+{
+  const auto vpm = get(CGAL::vertex_point, tm);
+  std::vector<Eigen::Matrix2d> J, frames;
+  std::vector<double> areas;
+  double surface = 0., uv_area = 0.;
+  for(auto f : faces(tm))
+  {
+    const auto h0 = halfedge(f, tm);
+    const Triangle_jacobian tj(get(vpm, source(h0, tm)), get(vpm, target(h0, tm)), get(vpm, target(next(h0, tm), tm)));
+    const auto a = get(corner_uv, prev(h0, tm)), b = get(corner_uv, h0), c = get(corner_uv, next(h0, tm));
+    J.push_back(tj.jacobian(double(a.x()), double(a.y()), double(b.x()), double(b.y()), double(c.x()), double(c.y())));
+    areas.push_back(tj.area());
+    surface += areas.back();
+    uv_area += areas.back() * J.back().determinant();
+  }
+  const double s = (uv_area > 0. && std::isfinite(uv_area) && surface > 0.) ? std::sqrt(surface / uv_area) : 1.;
+  for(Eigen::Matrix2d& j : J)
+  {
+    j *= s;
+    const double angle = std::atan2(j(1, 0) - j(0, 1), j(0, 0) + j(1, 1));
+    Eigen::Matrix2d R;
+    R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    frames.push_back(R);
+  }
+  if(scale != nullptr) *scale = s;
+  return measure_distortion(J, areas, &frames);
 }
 
 } // namespace Shear_seamless_parameterization

@@ -497,7 +497,17 @@ private:
       }
       else  // given cones are kept as they are (no cancellation)
         compute_matchings_and_cones(tm, w.angles, w.matchings, w.cones, &r.field, options.cancel_adjacent_cones && !given_cones);
-      r.field_seconds += phase.end(std::to_string(r.field.cones) + " cones" + (given_matchings ? " (of the given matchings)" : ""));
+      std::string merged;
+      if(!given_matchings && !given_cones && options.field.cone_merge_distance > 0.)
+      {
+        Cone_merge_report mr;
+        code = merge_nearby_cones(tm, w.angles, w.matchings, w.cones, w.features, options.field.cone_merge_distance, &mr);
+        if(code != OK) { phase.end("failed"); return fail(code, "the merge of nearby cones failed"); }
+        r.field.cones = mr.cones_after;
+        r.field.merged_cone_pairs = mr.merged_pairs;
+        merged = ", " + std::to_string(mr.merged_pairs) + " nearby pairs merged";
+      }
+      r.field_seconds += phase.end(std::to_string(r.field.cones) + " cones" + (given_matchings ? " (of the given matchings)" : "") + merged);
       if constexpr(M::template has<M::Cone_indices>())
         if(given_cones)
           for(auto v : vertices(tm))
@@ -561,6 +571,15 @@ private:
       if(code != OK) { r.layout_seconds = phase.end("failed: " + *message); return code; }
       // the given UVs are in the units of the input; the points are normalized
       y /= r.normalization_scale;
+      // and scaled to the surface's area (the energies that are not scale invariant then start
+      // at the scale of the result, whatever the units of the given map, e.g. [0, 1]^2)
+      {
+        const Eigen::VectorXd x0 = problem->x(y);
+        double uv_area = 0.;
+        for(std::size_t i = 0; i < problem->face_count(); ++i)
+          uv_area += problem->triangle(i).area() * problem->jacobian(i, x0).determinant();
+        if(uv_area > 0. && std::isfinite(uv_area)) y *= std::sqrt(problem->total_area() / uv_area);
+      }
       const std::size_t flipped = count_flipped_faces(*problem, problem->x(y));
       r.layout.flipped_after_untangling = flipped;
       r.layout_seconds = phase.end(internal::format("projection residual %.3g, ", r.start_map.residual) +
