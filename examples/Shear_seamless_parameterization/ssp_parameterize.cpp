@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/png.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
+#include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize_components.h>
 
@@ -45,6 +46,7 @@ static void usage(std::ostream& out)
   out << "usage: ssp_parameterize [INPUT] [-o OUTPUT.obj] [--energy iso|mips|frame|smooth] [--shear-weight W]\n"
          "                        [--json STATS.json] [--max-iterations N] [--compare] [--quiet] [--repair]\n"
          "                        [--feature-edges detected|polylines|both]\n"
+         "                        [--field smooth|curvature] [--curvature-weight W] [--merge-cones D] [--input-uv]\n"
          "                        [--checkerboard F.png] [--theta-map F.png] [--uv-layout F.png] [--figure F.png]\n"
          "                        [--image-size N] [--view DX,DY,DZ[,UX,UY,UZ]]\n"
          "  INPUT            a mesh (OFF, OBJ, PLY, STL); polygons are triangulated, each connected component\n"
@@ -61,6 +63,15 @@ static void usage(std::ostream& out)
          "                   repair functions) instead of refusing such input\n"
          "  --feature-edges S  align the field with the detected sharp edges, the OBJ's l polylines (edges of\n"
          "                   the mesh), or both (default)\n"
+         "  --field F        the cross field: smooth (smoothest, default) or curvature (aligned with the principal\n"
+         "                   curvature directions, weight --curvature-weight, nearby cones merged, paper Fig. 11)\n"
+         "  --curvature-weight W  weight of the curvature alignment, > 0 (default 1; needs --field curvature)\n"
+         "  --merge-cones D  cancel pairs of opposite cones closer than D times the bounding box diagonal, >= 0\n"
+         "                   (default 0.05 with --field curvature, 0 = off with --field smooth)\n"
+         "  --input-uv       reduce the shear of the map given by the input OBJ's texture coordinates (vt per face\n"
+         "                   corner; vertices duplicated along the seams are welded): its seams, cones and frames\n"
+         "                   (the rotations of its Jacobians) are kept, it is the start, the energy is frame\n"
+         "                   alignment + shear unless --energy says otherwise; the table shows it before and after\n"
          "  --checkerboard F the checkerboard of the map on the surface, cones marked (PNG)\n"
          "  --theta-map F    the shear distortion theta per face, 0-20 degrees, with a color bar (PNG)\n"
          "  --uv-layout F    the UV layout in the plane, faces colored by theta (PNG)\n"
@@ -149,7 +160,7 @@ static std::string json_of(const SSP::Parameterization_report& r)
     << ", \"message\": " << json_string(r.message) << ", \"faces\": " << r.topology.faces
     << ", \"vertices\": " << r.topology.vertices << ", \"genus\": " << r.topology.genus
     << ", \"boundary_loops\": " << r.topology.boundary_loops << ", \"cones\": " << r.field.cones
-    << ", \"seam_edges\": " << r.cut.seam_edges << ", \"uv_vertices\": " << r.seam_wedges
+    << ", \"merged_cone_pairs\": " << r.field.merged_cone_pairs << ", \"seam_edges\": " << r.cut.seam_edges << ", \"uv_vertices\": " << r.seam_wedges
     << ", \"theta_mean\": " << json_number(r.distortion.theta_stats.mean)
     << ", \"theta_max\": " << json_number(r.distortion.theta_stats.max) << ", \"tau_mean\": " << json_number(r.distortion.tau_stats.mean)
     << ", \"k_mean\": " << json_number(r.distortion.k_stats.mean) << ", \"xi_mean\": " << json_number(r.distortion.xi_stats.mean)
@@ -167,14 +178,17 @@ static std::string json_of(const SSP::Parameterization_report& r)
 struct Program
 {
   // options
-  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both";
+  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", field = "smooth";
   std::string checkerboard_png, theta_png, layout_png, figure_png;
   int image_size = 800;
   std::vector<double> view;
   double shear_weight = 10.;
   int max_iterations = 100;
-  bool compare = false, quiet = false, repair = false;
+  bool compare = false, quiet = false, repair = false, input_uv = false;
+  double curvature_weight = -1., merge_cones = -1.;  // -1: the default of the field
   // results
+  bool have_given_map = false;
+  SSP::Distortion_report given_map;  // the map given with --input-uv, measured as the results are
   std::vector<std::string> read_notes;
   std::vector<Run> runs;
   std::vector<std::string> written;
@@ -182,6 +196,7 @@ struct Program
   void parse(int argc, char** argv)
   {
     ssp_cli::Arguments args(argc, argv);
+    bool energy_given = false;
     while(args.next())
     {
       const std::string& a = args.current();
@@ -190,6 +205,7 @@ struct Program
       else if(a == "--energy")
       {
         energy = args.value();
+        energy_given = true;
         if(find_energy(energy) == nullptr)
           throw ssp_cli::Usage_error("--energy: unknown energy '" + energy + "' (iso, mips, frame or smooth)");
       }
@@ -201,6 +217,15 @@ struct Program
         if(feature_edges != "detected" && feature_edges != "polylines" && feature_edges != "both")
           throw ssp_cli::Usage_error("--feature-edges: '" + feature_edges + "' is not detected, polylines or both");
       }
+      else if(a == "--field")
+      {
+        field = args.value();
+        if(field != "smooth" && field != "curvature")
+          throw ssp_cli::Usage_error("--field: '" + field + "' is not smooth or curvature");
+      }
+      else if(a == "--curvature-weight") curvature_weight = ssp_cli::parse_double(a, args.value(), 1e-12, 1e12);
+      else if(a == "--merge-cones") merge_cones = ssp_cli::parse_double(a, args.value(), 0., 10.);
+      else if(a == "--input-uv") input_uv = true;
       else if(a == "--compare") compare = true;
       else if(a == "--repair") repair = true;
       else if(a == "--checkerboard") checkerboard_png = args.value();
@@ -215,6 +240,26 @@ struct Program
       }
       else if(a == "--quiet") quiet = true;
       else args.take_input(input);
+    }
+    if(curvature_weight > 0. && field != "curvature")
+      throw ssp_cli::Usage_error("--curvature-weight is the weight of --field curvature; add --field curvature");
+    if(field == "curvature")
+    {
+      if(curvature_weight < 0.) curvature_weight = 1.;
+      if(merge_cones < 0.) merge_cones = 0.05;
+    }
+    else
+    {
+      curvature_weight = 0.;
+      if(merge_cones < 0.) merge_cones = 0.;
+    }
+    if(input_uv)
+    {
+      if(field != "smooth" || merge_cones > 0.)
+        throw ssp_cli::Usage_error("--input-uv keeps the cones and frames of the given map: --field, --curvature-weight and "
+                                   "--merge-cones do not apply");
+      if(compare) throw ssp_cli::Usage_error("--input-uv and --compare together are not supported");
+      if(!energy_given) energy = "frame";
     }
     if(compare && !(shear_weight > 0.))
       throw ssp_cli::Usage_error("--compare runs E_reg alone against lambda E_shear + E_reg; it needs --shear-weight > 0");
@@ -243,9 +288,18 @@ struct Program
       << ", \"package_version\": " << json_string(package_version) << ", \"input\": " << json_string(input)
       << ",\n \"options\": {\"energy\": " << json_string(energy) << ", \"shear_weight\": " << json_number(shear_weight)
       << ", \"max_iterations\": " << max_iterations << ", \"compare\": " << (compare ? "true" : "false")
-      << ", \"repair\": " << (repair ? "true" : "false") << ", \"feature_edges\": " << json_string(feature_edges) << ", \"output\": " << json_string(output)
+      << ", \"repair\": " << (repair ? "true" : "false") << ", \"feature_edges\": " << json_string(feature_edges) << ", \"field\": " << json_string(field)
+      << ", \"curvature_weight\": " << json_number(curvature_weight) << ", \"merge_cones\": " << json_number(merge_cones)
+      << ", \"input_uv\": " << (input_uv ? "true" : "false") << ", \"output\": " << json_string(output)
       << ", \"image_size\": " << image_size << "},\n \"status\": " << json_string(error.empty() ? "ok" : "error")
-      << ", \"error\": " << json_string(error) << ",\n \"input_notes\": [";
+      << ", \"error\": " << json_string(error) << ",\n \"given_map\": ";
+    if(have_given_map)
+      o << "{\"theta_mean\": " << json_number(given_map.theta_stats.mean) << ", \"theta_max\": " << json_number(given_map.theta_stats.max)
+        << ", \"tau_mean\": " << json_number(given_map.tau_stats.mean) << ", \"k_mean\": " << json_number(given_map.k_stats.mean)
+        << ", \"xi_mean\": " << json_number(given_map.xi_stats.mean) << ", \"flipped_faces\": " << given_map.flipped_faces << "}";
+    else
+      o << "null";
+    o << ",\n \"input_notes\": [";
     for(std::size_t i = 0; i < read_notes.size(); ++i) o << (i ? ", " : "") << json_string(read_notes[i]);
     o << "],\n \"runs\": [";
     for(std::size_t i = 0; i < runs.size(); ++i)
@@ -282,6 +336,8 @@ struct Program
     options.feature_edges = feature_edges == "detected" ? SSP::Feature_edges::Detected
                           : feature_edges == "polylines" ? SSP::Feature_edges::User : SSP::Feature_edges::Detected_and_user;
     options.newton.max_iterations = max_iterations;
+    options.field.curvature_alignment_weight = curvature_weight;
+    options.field.cone_merge_distance = merge_cones;
     if(!quiet)
     {
       options.log = [this](const std::string& line) { log(line); };
@@ -297,6 +353,8 @@ struct Program
     Surface_mesh sm;
     SSP::Read_options read_options;
     read_options.repair = repair;
+    read_options.read_texture_coordinates = input_uv;
+    read_options.weld_vertices = input_uv;  // the layout with vertices duplicated along the seams
     SSP::Read_report read_report;
     std::string message;
     log("reading " + input);
@@ -307,6 +365,43 @@ struct Program
     auto corner_uv = sm.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
 
     const std::string reg = regularizer_label();
+    if(input_uv)
+    {
+      const auto given = sm.property_map<halfedge_descriptor, Point_2>("h:input_uv");
+      if(!given.second)
+      {
+        std::string why;
+        for(const std::string& note : read_notes)
+          if(note.find("texture") != std::string::npos || note.find("vt") != std::string::npos) why += "; " + note;
+        return fail(input + ": --input-uv: the mesh has no texture coordinates (vt) at every face corner, so there is "
+                    "no given map" + why);
+      }
+      if(read_report.components > 1)
+        return fail(input + ": --input-uv: the mesh has " + std::to_string(read_report.components) +
+                    " connected components; a given map is reduced on a mesh of one component only");
+      given_map = SSP::measure_corner_uv_distortion(sm, given.first);
+      have_given_map = true;
+      log("given map: theta " + SSP::internal::format_fixed(given_map.theta_stats.mean, 2) + ", " +
+          std::to_string(given_map.flipped_faces) + " flipped faces");
+      if(given_map.flipped_faces > 0)
+        return fail(input + ": --input-uv: the given map has " + std::to_string(given_map.flipped_faces) + " of " +
+                    std::to_string(given_map.face_count) + " triangles flipped or degenerate in UV (det J <= 0); the "
+                    "start must be locally injective (it is not untangled)");
+      const std::string label = shear_weight > 0. ? reg + "+shear" : reg;
+      runs.push_back(Run{label, {}});
+      SSP::Components_report& cr = runs.back().report;
+      cr.components.resize(1);
+      SSP::parameterize(sm, corner_uv, SSP::Stage_maps<>().start_uv_map(given.first), options, &cr.components[0]);
+      cr.combined = cr.components[0];
+      cr.areas.push_back(0.);
+      for(auto f : faces(sm))
+      {
+        const auto h = halfedge(f, sm);
+        cr.areas.back() += SSP::Triangle_jacobian(sm.point(source(h, sm)), sm.point(target(h, sm)),
+                                                  sm.point(target(next(h, sm), sm))).area();
+      }
+      return report_and_write(sm, Surface_mesh(), read_report);
+    }
     Surface_mesh copy;  // the E_reg-alone run of --compare
     if(compare)
     {
@@ -324,6 +419,14 @@ struct Program
     if(compare) log(label + ":");
     runs.push_back(Run{label, {}});
     SSP::parameterize_each_component(sm, corner_uv, options, &runs.back().report);
+    return report_and_write(sm, copy, read_report);
+  }
+
+  // the table and the outputs of the last run
+  int report_and_write(Surface_mesh& sm, const Surface_mesh& copy, const SSP::Read_report& read_report)
+  {
+    std::string message;
+    const auto corner_uv = sm.property_map<halfedge_descriptor, Point_2>("h:uv").first;
     const Run& main_run = runs.back();
     const SSP::Parameterization_report& r = main_run.report.combined;
     if(r.code != SSP::OK && r.code != SSP::ERROR_FLIPPED_FACES) return fail(input + ": " + r.message);
@@ -333,7 +436,15 @@ struct Program
     if(n_components > 1) std::cout << " in " << n_components << " components";
     std::cout << ", genus " << r.topology.genus << ", " << r.topology.boundary_loops << " boundary loops\n";
     for(const std::string& note : read_notes) std::cout << "input       " << note << "\n";
-    std::cout << "field       " << r.field.cones << " cones, " << r.field.constrained_faces << " faces aligned to features/boundary\n"
+    if(have_given_map)
+      std::cout << "given map   " << r.field.cones << " cones, " << r.cut.seam_edges << " seam edges (kept), projection residual "
+                << std::scientific << std::setprecision(2) << r.start_map.residual << std::fixed << "\n";
+    else
+      std::cout << "field       " << r.field.cones << " cones, " << r.field.constrained_faces << " faces aligned to features/boundary"
+                << (field == "curvature" ? ", curvature-aligned (weight " + SSP::internal::format("%g", curvature_weight) + ")" : std::string())
+                << (merge_cones > 0. ? ", " + std::to_string(r.field.merged_cone_pairs) + " nearby cone pairs merged" : std::string())
+                << "\n";
+    std::cout
               << "cut         " << r.cut.seam_edges << " seam edges, " << r.seam_wedges << " UV vertices\n"
               << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
               << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling << "\n\n";
@@ -346,6 +457,10 @@ struct Program
                 << " | " << q.distortion.xi_stats.mean << " | " << q.newton.iterations << " | " << mean.hessian_seconds << " | "
                 << mean.solve_seconds << " | " << std::setprecision(2) << q.total_seconds << " | " << q.flipped_faces << " |\n";
     };
+    if(have_given_map)
+      std::cout << std::fixed << "| given map | " << std::setprecision(2) << given_map.theta_stats.mean << " | "
+                << std::setprecision(3) << given_map.tau_stats.mean << " | " << given_map.k_stats.mean << " | "
+                << given_map.xi_stats.mean << " | - | - | - | - | " << given_map.flipped_faces << " |\n";
     for(const Run& run : runs)
     {
       row(run.label, run.report.combined);
