@@ -714,13 +714,14 @@ struct Cone_merge_report
 /// torus no pair is cancelled that would leave two cones or fewer (entry 21 of the design
 /// notes: such fields may have no seamless map).
 ///
-/// The field would then turn by a quarter across every path edge. So the face angles are
-/// solved again with the new matchings fixed: the angles `a` minimize
-/// `sum_e w_e (a_g - a_f - t_e - m_e pi/2)^2 + mu sum_f (A_f / mean area) (a_f - a0_f)^2`
-/// (`w_e` the weights of `compute_cross_field()`, `a0` the input angles, `mu` = 0.01: the
-/// quarter turn spreads over about ten faces around the path, and the field stays as it was
-/// away from it), with the faces that have a boundary edge or an edge of `constrained_edge`
-/// fixed (boundary and feature alignment are kept exactly). The angles are then brought back
+/// The field would then turn by a quarter across every path edge. So the face angles get a
+/// correction `d` (`a = a0 + d`, `a0` the input angles) that spreads these quarter turns: `d`
+/// minimizes `sum_e w_e (d_g - d_f - c_e)^2 + mu sum_f (A_f / mean area) d_f^2`, `c_e` the
+/// change of the edge's matching times pi/2 (zero off the paths), `w_e` the weights of
+/// `compute_cross_field()`, `mu` = 0.01 (the quarter turn spreads over about ten faces around
+/// the path; away from it the field, and its curvature alignment, stay as they were), with the
+/// faces that have a boundary edge or an edge of `constrained_edge` fixed (boundary and feature
+/// alignment are kept exactly). The angles are then brought back
 /// into `[-pi/4, pi/4]` with the matchings changed accordingly; `compute_cone_indices()` on
 /// the result gives `cone_index` back (checked).
 /// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
@@ -837,6 +838,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
     }
   };
   std::vector<std::size_t> reached;
+  const std::vector<int> k_before = k;
   bool changed = true;
   while(changed)
   {
@@ -890,6 +892,8 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
   std::size_t nu = 0;
   for(std::size_t fi = 0; fi < nf; ++fi)
     if(!fixed[fi]) unknown[fi] = nu++;
+  // the correction d = a - a0 takes the quarter turns moved onto the path edges (the jumps
+  // (k - k_before) pi/2) and spreads them; where no matching changed, d -> 0
   std::vector<double> a = a0;
   if(nu > 0)
   {
@@ -902,7 +906,6 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
       {
         const double wa = mu * geo.face_area[fi] / mean_area;
         triplets.emplace_back(int(unknown[fi]), int(unknown[fi]), wa);
-        rhs[Eigen::Index(unknown[fi])] += wa * a0[fi];
       }
     for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
     {
@@ -911,7 +914,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
       if(is_border(h, tm) || is_border(o, tm)) continue;
       const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
       const double w = geo.edge_length[ei] * geo.edge_length[ei] / (geo.face_area[f] + geo.face_area[g]);
-      const double c = geo.transport[idx.h(h)] + k[idx.h(h)] * quarter;  // a_g - a_f = c
+      const double c = (k[idx.h(h)] - k_before[idx.h(h)]) * quarter;  // d_g - d_f = c
       const std::size_t uf = unknown[f], ug = unknown[g];
       if(uf != std::size_t(-1)) { triplets.emplace_back(int(uf), int(uf), w); rhs[Eigen::Index(uf)] -= w * c; }
       if(ug != std::size_t(-1)) { triplets.emplace_back(int(ug), int(ug), w); rhs[Eigen::Index(ug)] += w * c; }
@@ -920,8 +923,6 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
         triplets.emplace_back(int(uf), int(ug), -w);
         triplets.emplace_back(int(ug), int(uf), -w);
       }
-      else if(uf != std::size_t(-1)) rhs[Eigen::Index(uf)] += w * a0[g];
-      else if(ug != std::size_t(-1)) rhs[Eigen::Index(ug)] += w * a0[f];
     }
     Matrix A(static_cast<Eigen::Index>(nu), static_cast<Eigen::Index>(nu));
     A.setFromTriplets(triplets.begin(), triplets.end());
@@ -930,7 +931,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
     const Eigen::VectorXd x = solver.solve(rhs);
     if(solver.info() != Eigen::Success || !x.allFinite()) return finish(ERROR_SOLVER_FAILED);
     for(std::size_t fi = 0; fi < nf; ++fi)
-      if(!fixed[fi]) a[fi] = x[Eigen::Index(unknown[fi])];
+      if(!fixed[fi]) a[fi] = a0[fi] + x[Eigen::Index(unknown[fi])];
   }
   // back into [-pi/4, pi/4]: a face turned by q quarter turns changes the matchings of its edges
   std::vector<int> turns(nf, 0);
