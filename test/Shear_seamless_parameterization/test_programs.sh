@@ -139,7 +139,7 @@ case_pictures_image_size_and_view() {
 case_help_lists_every_option() {
   "$P" --help > help.txt || fail "--help failed"
   for o in -o --energy --shear-weight --json --max-iterations --compare --quiet --repair --feature-edges \
-           --checkerboard --theta-map --uv-layout --figure --image-size --view; do
+           --field --curvature-weight --merge-cones --input-uv --checkerboard --theta-map --uv-layout --figure --image-size --view; do
     grep -q -- "$o" help.txt || fail "--help does not list $o"
   done
   "$LAYOUT" -h | grep -q -- "-o" || fail "ssp_initial_layout -h"
@@ -327,6 +327,148 @@ case_scale_and_translation_do_not_change_the_result() {
         || fail "scale $s: $k $(json a.json "j['runs'][0]['$k']") vs $(json s.json "j['runs'][0]['$k']")"
     done
   done
+}
+
+# ---- ssp_parameterize --input-uv: reducing the shear of a given map (issue 13) ---------------
+
+# obj_layout IN OUT MODE: rewrites an OBJ with per-corner vt: "duplicated" = one vt per v, the
+# vertices duplicated along the seams (each first copy in the input's order, the others after);
+# "mirrored" = u -> -u (every triangle flipped); "moved" = rotated by 90 degrees, scaled by 0.01
+# and translated in UV (a rotation by another angle is another map: its theta differs); "novt" =
+# the faces without vt
+obj_layout() {
+  python3 - "$1" "$2" "$3" <<'PY'
+import math, sys
+src, dst, mode = sys.argv[1:]
+v, vt, faces, other = [], [], [], []
+for line in open(src):
+    w = line.split()
+    if not w: continue
+    if w[0] == 'v': v.append(line)
+    elif w[0] == 'vt': vt.append((float(w[1]), float(w[2])))
+    elif w[0] == 'f': faces.append([tuple(int(x) for x in c.split('/')[:2]) for c in w[1:]])
+out = open(dst, 'w')
+if mode == 'duplicated':
+    first = {}
+    ids = {}
+    copies = []
+    for f in faces:
+        for (a, t) in f:
+            if a not in first: first[a] = t
+    for a in range(1, len(v) + 1):
+        if a in first: ids[(a, first[a])] = len(copies) + 1; copies.append((a, first[a]))
+    nf = []
+    for f in faces:
+        g = []
+        for (a, t) in f:
+            if (a, t) not in ids: ids[(a, t)] = len(copies) + 1; copies.append((a, t))
+            g.append(ids[(a, t)])
+        nf.append(g)
+    for (a, t) in copies: out.write(v[a - 1])
+    for (a, t) in copies: out.write('vt %.17g %.17g\n' % vt[t - 1])
+    for g in nf: out.write('f ' + ' '.join('%d/%d' % (i, i) for i in g) + '\n')
+else:
+    for line in v: out.write(line)
+    for (x, y) in vt:
+        if mode == 'mirrored': x = -x
+        if mode == 'moved': x, y = -0.01 * y + 5, 0.01 * x - 3
+        if mode != 'novt': out.write('vt %.17g %.17g\n' % (x, y))
+    for f in faces:
+        if mode == 'novt': out.write('f ' + ' '.join(str(a) for (a, t) in f) + '\n')
+        else: out.write('f ' + ' '.join('%d/%d' % (a, t) for (a, t) in f) + '\n')
+PY
+}
+
+case_input_uv_reduces_the_shear_of_a_given_map() {
+  "$P" "$E8" --quiet --shear-weight 0 -o g.obj --json g.json > /dev/null || fail "the map without shear failed"
+  "$P" g.obj --input-uv --quiet -o r.obj --json r.json > r.txt || fail "--input-uv failed: $(cat r.txt)"
+  cat r.txt
+  grep -q '^| given map |' r.txt || fail "no row of the given map: $(cat r.txt)"
+  grep -Eq '^\| frame\+shear \|.*\| 0 \|$' r.txt || fail "no flip-free frame+shear row (the default energy)"
+  [ "$(grep -c '^vt ' r.obj)" = "$(grep -c '^vt ' g.obj)" ] || fail "the result has other UV vertices (seams) than the given map"
+  # the duplicated-vertex layout of the same map (welded: the same result), a copy rotated by a
+  # quarter turn, scaled and translated in UV (the same result), and --energy iso
+  obj_layout g.obj d.obj duplicated
+  [ "$(grep -c '^v ' d.obj)" -gt "$(grep -c '^v ' g.obj)" ] || fail "the duplicated layout has no duplicated vertex"
+  "$P" d.obj --input-uv --quiet --json d.json > d.txt || fail "the duplicated layout failed: $(cat d.txt)"
+  grep -q "welded" d.txt || fail "the welding is not reported: $(cat d.txt)"
+  obj_layout g.obj m.obj moved
+  "$P" m.obj --input-uv --quiet --json m.json > /dev/null || fail "the moved copy failed"
+  "$P" g.obj --input-uv --quiet --energy iso --json i.json > /dev/null || fail "--input-uv --energy iso failed"
+  python3 - <<'PY' || fail "the JSON checks failed"
+import json, sys
+g, r, d, m, i = (json.load(open(f + '.json')) for f in 'grdmi')
+rg, rr = g['runs'][0], r['runs'][0]
+def check(ok, what):
+    if not ok: print('FAIL:', what); sys.exit(1)
+check(r['options']['input_uv'] is True, 'the JSON does not record --input-uv')
+check(abs(r['given_map']['theta_mean'] - rg['theta_mean']) <= 1e-6 * rg['theta_mean'], 'the given theta is not that of the map written')
+print('theta', r['given_map']['theta_mean'], '->', rr['theta_mean'])
+check(rr['theta_mean'] <= 0.5 * r['given_map']['theta_mean'], 'theta is not 2x lower')
+check(rr['cones'] == rg['cones'] and rr['seam_edges'] == rg['seam_edges'], 'cones or seams changed')
+check(rr['flipped_faces'] == 0, 'flipped faces')
+for k in ('theta_mean', 'tau_mean', 'cones', 'seam_edges', 'vertices'):
+    a, b = d['runs'][0][k], rr[k]
+    check(abs(a - b) <= 1e-6 * abs(b), 'duplicated layout: %s %s vs %s' % (k, a, b))
+for k in ('theta_mean', 'tau_mean'):
+    a, b = m['runs'][0][k], rr[k]
+    check(abs(a - b) <= 1e-5 * abs(b), 'the moved copy: %s %s vs %s' % (k, a, b))
+check(i['runs'][0]['configuration'] == 'iso+shear', '--energy iso with --input-uv')
+PY
+}
+
+case_input_uv_errors_name_the_problem() {
+  "$P" "$E8" --quiet --shear-weight 0 --max-iterations 3 -o g.obj > /dev/null || fail "the map failed"
+  # no texture coordinates
+  obj_layout g.obj n.obj novt
+  if "$P" n.obj --input-uv --quiet -o x.obj --json x.json 2> err.txt; then fail "a mesh without vt was accepted"; fi
+  grep -q "no texture coordinates" err.txt || fail "not named: $(cat err.txt)"
+  [ ! -e x.obj ] || fail "an output was written"
+  [ "$(json x.json 'j["status"]')" = error ] || fail "the JSON has no error"
+  if "$P" "$E8" --input-uv --quiet 2> err.txt; then fail "an OFF file was accepted with --input-uv"; fi
+  grep -q "no texture coordinates" err.txt || fail "OFF: not named: $(cat err.txt)"
+  # every triangle flipped
+  obj_layout g.obj f.obj mirrored
+  if "$P" f.obj --input-uv --quiet 2> err.txt; then fail "a flipped map was accepted"; fi
+  grep -q "flipped" err.txt || fail "flips not named: $(cat err.txt)"
+  # options that do not apply
+  refused "$P" g.obj --input-uv --field curvature
+  refused "$P" g.obj --input-uv --merge-cones 0.1
+  refused "$P" g.obj --input-uv --compare
+}
+
+# ---- --field curvature, --curvature-weight, --merge-cones (paper Fig. 11) --------------------
+
+case_field_curvature_weight_and_merged_cones() {
+  EL="$DEMO/elephant.off"
+  "$P" "$EL" --quiet --max-iterations 0 --json s.json > /dev/null || fail "smooth failed"
+  "$P" "$EL" --quiet --max-iterations 0 --field curvature --json c.json > c.txt || fail "--field curvature failed"
+  "$P" "$EL" --quiet --max-iterations 0 --field curvature --merge-cones 0 --json c0.json > /dev/null || fail "--merge-cones 0 failed"
+  "$P" "$EL" --quiet --max-iterations 0 --field curvature --curvature-weight 10 --json c10.json > /dev/null || fail "weight 10 failed"
+  grep -q "nearby cone pairs merged" c.txt || fail "the merge is not reported: $(cat c.txt)"
+  python3 - <<'PY' || fail "the JSON checks failed"
+import json, sys
+s, c, c0, c10 = (json.load(open(f + '.json')) for f in ('s', 'c', 'c0', 'c10'))
+r = lambda j: j['runs'][0]
+print('cones: smooth', r(s)['cones'], 'curvature', r(c)['cones'], '(%d pairs merged)' % r(c)['merged_cone_pairs'],
+      'unmerged', r(c0)['cones'], 'weight 10', r(c10)['cones'])
+def check(ok, what):
+    if not ok: print('FAIL:', what); sys.exit(1)
+check(r(c0)['merged_cone_pairs'] == 0, '--merge-cones 0 merged')
+check(r(c)['merged_cone_pairs'] > 0, 'the default --field curvature merged nothing')
+check(r(c)['cones'] < r(c0)['cones'], 'merging did not remove cones')
+check(r(c0)['cones'] != r(s)['cones'], 'the curvature field has the cones of the smooth one')
+check(r(c10)['theta_mean'] != r(c)['theta_mean'], '--curvature-weight changed nothing')
+check(c10['options']['curvature_weight'] == 10 and c['options']['merge_cones'] == 0.05 and s['options']['field'] == 'smooth',
+      'the options are not in the JSON')
+PY
+  # the frame energy with the curvature field, flip-free
+  "$P" "$E8" --quiet --field curvature --energy frame --max-iterations 20 > f.txt || fail "frame+shear failed"
+  grep -Eq '^\| frame\+shear \|.*\| 0 \|$' f.txt || fail "no flip-free frame+shear row: $(cat f.txt)"
+  refused "$P" "$EL" --field bumpy
+  refused "$P" "$EL" --curvature-weight 2
+  refused "$P" "$EL" --field curvature --curvature-weight 0
+  refused "$P" "$EL" --merge-cones -1
 }
 
 # Every mesh of CGAL's demo data: a flip-free seamless map, or the named error expected for it.
