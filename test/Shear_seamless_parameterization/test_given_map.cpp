@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -387,4 +389,297 @@ TEST(Given_map, per_vertex_map_of_a_disk_and_closed_mesh_without_seams)
   EXPECT_EQ(SSP::seamless_space_from_corner_uv(t.m, t.uv, t.seam, t.angle, t.matching, t.cone, space, y, nullptr, &msg),
             SSP::ERROR_NOT_A_TOPOLOGICAL_DISK);
   EXPECT_TRUE(contains(msg, "do not give a seamless space")) << msg;
+}
+
+// ---- issue 13, part 2: reducing the shear of a given map ----------------------------------
+
+namespace {
+
+struct Reduced
+{
+  SSP::Parameterization_report report;
+  SSP::Distortion_report before;
+  Edge_set seams;
+  std::map<std::size_t, int> cones;
+  std::size_t welded = 0;
+};
+
+// reads `obj` with its vt (welding vertices at the same position if `weld`), and reduces the
+// shear of its map: E_frame + 10 E_shear from the map itself
+Reduced reduce(const std::string& obj, bool weld, SSP::Regularizer reg = SSP::Regularizer::Frame_alignment)
+{
+  Reduced out;
+  Mesh m;
+  SSP::Read_options ro = with_uv();
+  ro.weld_vertices = weld;
+  SSP::Read_report read;
+  std::string msg;
+  EXPECT_EQ(SSP::read_triangle_mesh(obj, m, ro, &read, &msg), SSP::OK) << msg;
+  out.welded = read.welded_vertices;
+  const auto given = m.property_map<halfedge_descriptor, Kernel::Point_2>("h:input_uv");
+  EXPECT_TRUE(given.second) << msg;
+  if(!given.second) return out;
+  out.before = SSP::measure_corner_uv_distortion(m, given.first);
+  auto uv = m.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:uv").first;
+  SSP::Parameterization_options o;
+  o.regularizer = reg;
+  SSP::parameterize(m, uv, SSP::Stage_maps<>().start_uv_map(given.first), o, &out.report);
+  const auto seam = m.property_map<edge_descriptor, bool>("e:on_seam");
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index");
+  if(seam.second) out.seams = edges_by_input_index(m, seam.first);
+  if(cone.second) out.cones = cones_by_input_index(m, cone.first);
+  return out;
+}
+
+// `file` parameterized with iso alone (shear weight 0), written as OBJ with per-corner vt
+struct Iso_map
+{
+  std::string obj;
+  SSP::Parameterization_report report;
+  Edge_set seams;
+  std::map<std::size_t, int> cones;
+  Mesh m;
+  Mesh::Property_map<halfedge_descriptor, Kernel::Point_2> uv;
+};
+
+void make_iso_map(const std::string& file, const std::string& tag, Iso_map& out)
+{
+  SSP::Read_report report;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(file, out.m, SSP::Read_options(), &report, &msg), SSP::OK) << msg;
+  out.uv = out.m.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:uv").first;
+  SSP::Parameterization_options o;
+  o.shear_weight = 0.;
+  ASSERT_EQ(SSP::parameterize(out.m, out.uv, o, &out.report), SSP::OK) << out.report.message;
+  const auto seam = out.m.property_map<edge_descriptor, bool>("e:on_seam").first;
+  out.seams = edges_by_input_index(out.m, seam);
+  out.cones = cones_by_input_index(out.m, out.m.property_map<vertex_descriptor, int>("v:cone_index").first);
+  out.obj = ::testing::TempDir() + "/reduce_" + tag + ".obj";
+  auto corner = [&](halfedge_descriptor h) { return get(out.uv, h); };
+  ASSERT_EQ(SSP::write_obj_with_uv(out.obj, out.m, out.m.points(), corner, seam, &report, &msg), SSP::OK) << msg;
+}
+
+// the same map in the layout "one vt per v, vertices duplicated along the seams": every
+// (vertex, UV) pair is a vertex of its own; the first copy of each vertex comes in the mesh's
+// order, the other copies after them; `transform` is applied to the UVs
+template <class Transform>
+void write_duplicated_layout(const Iso_map& g, const std::string& obj, Transform transform)
+{
+  std::ostringstream o;
+  o << std::setprecision(17);
+  std::map<std::pair<std::size_t, std::pair<double, double>>, std::size_t> id;
+  std::vector<std::pair<std::size_t, Kernel::Point_2>> copies;  // vertex, uv
+  std::vector<char> first_seen(num_vertices(g.m), 0);
+  std::vector<std::size_t> first_copy(num_vertices(g.m), 0);
+  // the first copy of every vertex: the UV of one of its corners
+  for(vertex_descriptor v : vertices(g.m))
+  {
+    const halfedge_descriptor h = halfedge(v, g.m);  // a halfedge into v
+    const halfedge_descriptor c = is_border(h, g.m) ? opposite(next(h, g.m), g.m) : h;
+    const Kernel::Point_2 p = get(g.uv, c);
+    id[std::make_pair(std::size_t(v), std::make_pair(p.x(), p.y()))] = copies.size();
+    copies.push_back(std::make_pair(std::size_t(v), p));
+  }
+  std::vector<std::array<std::size_t, 3>> tris;
+  for(face_descriptor f : faces(g.m))
+  {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, g.m), g.m))
+    {
+      const Kernel::Point_2 p = get(g.uv, h);
+      const auto key = std::make_pair(std::size_t(target(h, g.m)), std::make_pair(p.x(), p.y()));
+      auto it = id.find(key);
+      if(it == id.end())
+      {
+        it = id.emplace(key, copies.size()).first;
+        copies.push_back(std::make_pair(std::size_t(target(h, g.m)), p));
+      }
+      t[k++] = it->second + 1;
+    }
+    tris.push_back(t);
+  }
+  for(const auto& c : copies)
+  {
+    const auto& p = g.m.point(vertex_descriptor(Mesh::size_type(c.first)));
+    o << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  }
+  for(const auto& c : copies)
+  {
+    const Kernel::Point_2 q = transform(c.second);
+    o << "vt " << q.x() << " " << q.y() << "\n";
+  }
+  for(const auto& t : tris) o << "f " << t[0] << "/" << t[0] << " " << t[1] << "/" << t[1] << " " << t[2] << "/" << t[2] << "\n";
+  std::ofstream(obj) << o.str();
+}
+
+} // namespace
+
+// A map made by the package without the shear term, reduced from its OBJ: theta at least 2x
+// lower with the same seams and cones, flip-free; the "before" measures are the map's own. The
+// duplicated-vertex layout of the same map gives the same result, and so does a copy rotated
+// by a quarter turn, translated and scaled (in UV).
+TEST(Given_map, shear_of_a_given_map_is_reduced_in_both_layouts_and_when_moved_scaled_or_quarter_turned)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Iso_map g;
+  make_iso_map(demo_dir + "/elephant.off", "elephant", g);
+  ASSERT_FALSE(g.obj.empty());
+  // the measure of a map equals the pipeline's (the result is area-normalized)
+  {
+    double scale = 0.;
+    const SSP::Distortion_report d = SSP::measure_corner_uv_distortion(g.m, g.uv, &scale);
+    EXPECT_NEAR(scale, 1., 1e-9);
+    EXPECT_NEAR(d.theta_stats.mean, g.report.distortion.theta_stats.mean, 1e-9);
+    EXPECT_NEAR(d.tau_stats.mean, g.report.distortion.tau_stats.mean, 1e-9);
+    EXPECT_EQ(d.flipped_faces, 0u);
+  }
+  const Reduced a = reduce(g.obj, false);
+  ASSERT_EQ(a.report.code, SSP::OK) << a.report.message;
+  EXPECT_NEAR(a.before.theta_stats.mean, g.report.distortion.theta_stats.mean, 1e-6);
+  EXPECT_LE(a.report.distortion.theta_stats.mean, 0.5 * a.before.theta_stats.mean);
+  EXPECT_EQ(a.report.flipped_faces, 0u);
+  EXPECT_TRUE(a.seams == g.seams) << a.seams.size() << " seam edges, " << g.seams.size() << " given";
+  EXPECT_TRUE(a.cones == g.cones) << a.cones.size() << " cones, " << g.cones.size() << " given";
+  EXPECT_LT(a.report.start_map.residual, 1e-9);
+  EXPECT_LT(a.before.xi_stats.mean, 1.);
+  std::printf("[reduce] elephant: given (iso, lambda 0) theta %.3f tau %.4f k %.4f xi %.4f -> frame+shear theta %.3f tau %.4f "
+              "k %.4f xi %.4f, %d iterations\n", a.before.theta_stats.mean, a.before.tau_stats.mean, a.before.k_stats.mean,
+              a.before.xi_stats.mean, a.report.distortion.theta_stats.mean, a.report.distortion.tau_stats.mean,
+              a.report.distortion.k_stats.mean, a.report.distortion.xi_stats.mean, a.report.newton.iterations);
+
+  // the duplicated-vertex layout: welded back into the same mesh, the same result
+  const std::string dup = ::testing::TempDir() + "/reduce_elephant_duplicated.obj";
+  write_duplicated_layout(g, dup, [](const Kernel::Point_2& p) { return p; });
+  {
+    // without welding the file is cut open along the seams (no seam is left inside)
+    Mesh open;
+    SSP::Read_report read;
+    std::string msg;
+    ASSERT_EQ(SSP::read_triangle_mesh(dup, open, with_uv(), &read, &msg), SSP::OK) << msg;
+    EXPECT_GT(num_vertices(open), num_vertices(g.m));
+    EXPECT_EQ(read.welded_vertices, 0u);
+  }
+  const Reduced b = reduce(dup, true);
+  ASSERT_EQ(b.report.code, SSP::OK) << b.report.message;
+  EXPECT_GT(b.welded, 0u);
+  EXPECT_EQ(b.report.topology.vertices, num_vertices(g.m));
+  EXPECT_EQ(b.report.cut.seam_edges, a.report.cut.seam_edges);
+  EXPECT_EQ(b.report.field.cones, a.report.field.cones);
+  EXPECT_NEAR(b.report.distortion.theta_stats.mean, a.report.distortion.theta_stats.mean,
+              1e-6 * a.report.distortion.theta_stats.mean);
+  EXPECT_TRUE(b.cones.size() == a.cones.size());
+  EXPECT_NEAR(b.before.theta_stats.mean, a.before.theta_stats.mean, 1e-9);
+
+  // rotated by 90 degrees, translated and scaled in UV: the same result. (A rotation by another
+  // angle is another map: its iso-lines make other angles, theta changes and tau does not; the
+  // paper's inset of Sec. 1 shows such a rotation by 20 degrees.)
+  {
+    const double c = std::cos(M_PI / 6.), s = std::sin(M_PI / 6.);
+    auto turned = g.m.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:turned").first;
+    for(halfedge_descriptor h : halfedges(g.m))
+      if(!is_border(h, g.m))
+        put(turned, h, Kernel::Point_2(c * get(g.uv, h).x() - s * get(g.uv, h).y(), s * get(g.uv, h).x() + c * get(g.uv, h).y()));
+    const SSP::Distortion_report d = SSP::measure_corner_uv_distortion(g.m, turned);
+    EXPECT_GT(std::abs(d.theta_stats.mean - a.before.theta_stats.mean), 0.1);
+    EXPECT_NEAR(d.tau_stats.mean, a.before.tau_stats.mean, 1e-9);
+    EXPECT_NEAR(d.xi_stats.mean, a.before.xi_stats.mean, 1e-9);
+  }
+  const std::string moved = ::testing::TempDir() + "/reduce_elephant_moved.obj";
+  write_duplicated_layout(g, moved, [&](const Kernel::Point_2& p) {
+    return Kernel::Point_2(-0.01 * p.y() + 5., 0.01 * p.x() - 3.);
+  });
+  const Reduced r = reduce(moved, true);
+  ASSERT_EQ(r.report.code, SSP::OK) << r.report.message;
+  EXPECT_NEAR(r.before.theta_stats.mean, a.before.theta_stats.mean, 1e-6);
+  EXPECT_NEAR(r.before.tau_stats.mean, a.before.tau_stats.mean, 1e-6);
+  EXPECT_NEAR(r.report.distortion.theta_stats.mean, a.report.distortion.theta_stats.mean,
+              1e-5 * a.report.distortion.theta_stats.mean);
+  EXPECT_NEAR(r.report.distortion.tau_stats.mean, a.report.distortion.tau_stats.mean, 1e-5);
+  EXPECT_EQ(r.report.field.cones, a.report.field.cones);
+  EXPECT_EQ(r.report.flipped_faces, 0u);
+  std::printf("[reduce] moved copy: theta %.6f (per-corner layout %.6f), %.2f s in all\n", r.report.distortion.theta_stats.mean,
+              a.report.distortion.theta_stats.mean, seconds_since(t0));
+}
+
+// Read_options::weld_vertices: vertices at the same position (to the relative tolerance) are
+// welded, the corner UVs stay per corner; 0 welds identical coordinates only; off, nothing.
+TEST(Given_map, vertices_at_the_same_position_are_welded_with_their_uvs_kept)
+{
+  // two triangles of a square, cut apart along the diagonal (4 + 2 vertices), the copies of
+  // the diagonal's ends moved by 1e-12
+  const std::string obj = ::testing::TempDir() + "/weld_square.obj";
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1.000000000001 1 0\nv 0 0 1e-12\n"
+                        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 2 2\nvt 3 3\n"
+                        "f 1/1 2/2 3/3\nf 6/6 5/5 4/4\nl 1 3\n";
+  for(double tolerance : {1e-9, 0.})
+  {
+    Mesh m;
+    SSP::Read_options ro = with_uv();
+    ro.weld_vertices = true;
+    ro.weld_tolerance = tolerance;
+    SSP::Read_report read;
+    std::string msg;
+    ASSERT_EQ(SSP::read_triangle_mesh(obj, m, ro, &read, &msg), SSP::OK) << msg;
+    if(tolerance > 0.)
+    {
+      EXPECT_EQ(read.welded_vertices, 2u);
+      EXPECT_EQ(num_vertices(m), 4u);
+      EXPECT_EQ(read.components, 1u);
+      EXPECT_EQ(read.vertices_not_in_mesh.size(), 2u);  // they keep their numbers in the OBJ output
+      EXPECT_EQ(read.feature_edges, 1u);                // the polyline along the diagonal
+      bool noted = false;
+      for(const std::string& n : read.notes) noted = noted || contains(n, "welded");
+      EXPECT_TRUE(noted) << msg;
+      // the corners keep their own UVs: the diagonal is a seam of the map
+      const auto uv = m.property_map<halfedge_descriptor, Kernel::Point_2>("h:input_uv").first;
+      auto seam = m.add_property_map<edge_descriptor, bool>("e:s", false).first;
+      EXPECT_EQ(SSP::seams_from_corner_uv(m, uv, seam), 1u);
+      std::set<std::pair<double, double>> seen;
+      for(halfedge_descriptor h : halfedges(m))
+        if(!is_border(h, m)) seen.insert(std::make_pair(get(uv, h).x(), get(uv, h).y()));
+      EXPECT_EQ(seen.size(), 6u);
+    }
+    else
+    {
+      EXPECT_EQ(read.welded_vertices, 0u);
+      EXPECT_EQ(num_vertices(m), 6u);
+      EXPECT_EQ(read.components, 2u);
+    }
+  }
+  Mesh m;
+  SSP::Read_report read;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(obj, m, with_uv(), &read, &msg), SSP::OK) << msg;
+  EXPECT_EQ(num_vertices(m), 6u);
+}
+
+// Cross_field_options::cone_merge_distance in the pipeline: a curvature-aligned field with
+// nearby cones merged has fewer cones, the layout is flip-free on it.
+TEST(Given_map, pipeline_merges_nearby_cones_of_a_curvature_field)
+{
+  SSP::Parameterization_report r[2];
+  for(int merge = 0; merge < 2; ++merge)
+  {
+    Mesh m;
+    SSP::Read_report report;
+    std::string msg;
+    ASSERT_EQ(SSP::read_triangle_mesh(demo_dir + "/elephant.off", m, SSP::Read_options(), &report, &msg), SSP::OK) << msg;
+    auto uv = m.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:uv").first;
+    SSP::Parameterization_options o;
+    o.field.curvature_alignment_weight = 1.;
+    o.field.cone_merge_distance = merge ? 0.05 : 0.;
+    o.optimize = false;
+    ASSERT_EQ(SSP::parameterize(m, uv, o, &r[merge]), SSP::OK) << r[merge].message;
+    EXPECT_EQ(r[merge].flipped_faces, 0u);
+    std::size_t cones = 0;
+    const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+    for(vertex_descriptor v : vertices(m)) cones += get(cone, v) != 0;
+    EXPECT_EQ(cones, r[merge].field.cones);
+  }
+  EXPECT_EQ(r[0].field.merged_cone_pairs, 0u);
+  EXPECT_GT(r[1].field.merged_cone_pairs, 0u);
+  EXPECT_LT(r[1].field.cones, r[0].field.cones);
+  std::printf("[merge] elephant pipeline: %zu cones -> %zu with merging (%zu pairs)\n", r[0].field.cones, r[1].field.cones,
+              r[1].field.merged_cone_pairs);
 }
