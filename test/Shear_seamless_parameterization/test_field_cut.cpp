@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <set>
@@ -407,4 +409,67 @@ TEST(Cross_field, lone_cone_pair_on_a_torus_is_cancelled)
     EXPECT_EQ(p.field_stats.cancelled_torus_cone_pairs, 0u);
     EXPECT_EQ(p.field_stats.cones, 8u);
   }
+}
+
+// The post-processing of the curvature-aligned field (paper, Fig. 11): nearby cones of opposite
+// signs are cancelled, the index sum is kept, the result's matchings give back its cones, and no
+// pair within the distance is left (a second merge does nothing).
+TEST(Cross_field, nearby_opposite_cones_of_a_curvature_field_are_merged)
+{
+  Mesh m;
+  SSP::Read_report report;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(demo_dir + "/elephant.off", m, SSP::Read_options(), &report, &msg), SSP::OK) << msg;
+  auto sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+  auto angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+  auto matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+  auto cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+  SSP::Cross_field_options fo;
+  fo.curvature_alignment_weight = 1.;
+  ASSERT_EQ(SSP::compute_cross_field(m, sharp, angle, fo), SSP::OK);
+  SSP::Cross_field_statistics st;
+  ASSERT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &st), SSP::OK);
+  const int sum = st.index_sum;
+  // a copy without merging, to compare
+  std::vector<double> angle_before;
+  for(Face f : faces(m)) angle_before.push_back(get(angle, f));
+  SSP::Cone_merge_report mr;
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(SSP::merge_nearby_cones(m, angle, matching, cone, sharp, 0.05, &mr), SSP::OK);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("[merge] elephant curvature field: %zu -> %zu cones, %zu pairs, longest path %.3f, max residual %.3f, "
+              "%zu edges rounding differently, %.3f s\n", mr.cones_before, mr.cones_after, mr.merged_pairs, mr.longest_path,
+              mr.max_angle_residual, mr.edges_rounding_differently, seconds);
+  EXPECT_EQ(mr.cones_before, st.cones);
+  EXPECT_GT(mr.merged_pairs, 0u);
+  EXPECT_LT(mr.cones_after, mr.cones_before);
+  EXPECT_LE(mr.longest_path, 0.05);
+  int sum_after = 0;
+  std::size_t cones_after = 0;
+  for(Vertex v : vertices(m)) { sum_after += get(cone, v); cones_after += get(cone, v) != 0; }
+  EXPECT_EQ(sum_after, sum);
+  EXPECT_EQ(cones_after, mr.cones_after);
+  // the matchings give back the cones
+  auto check = m.add_property_map<Vertex, int>("v:check", 0).first;
+  ASSERT_EQ(SSP::compute_cone_indices(m, angle, matching, check), SSP::OK);
+  for(Vertex v : vertices(m)) EXPECT_EQ(get(check, v), get(cone, v));
+  // angles in [-pi/4, pi/4]; the field far from the merged pairs is (nearly) unchanged
+  std::size_t i = 0, unchanged = 0;
+  for(Face f : faces(m))
+  {
+    EXPECT_LE(std::abs(get(angle, f)), M_PI / 4. + 1e-12);
+    unchanged += std::abs(get(angle, f) - angle_before[i++]) < 0.05;
+  }
+  EXPECT_GT(unchanged, num_faces(m) / 2);
+  // nothing left to merge; a distance of 0 merges nothing
+  SSP::Cone_merge_report again;
+  ASSERT_EQ(SSP::merge_nearby_cones(m, angle, matching, cone, sharp, 0.05, &again), SSP::OK);
+  EXPECT_EQ(again.merged_pairs, 0u);
+  // a larger distance may merge more, and keeps the invariants
+  ASSERT_EQ(SSP::merge_nearby_cones(m, angle, matching, cone, sharp, 0.5, &again), SSP::OK);
+  EXPECT_EQ(again.cones_before, mr.cones_after);
+  ASSERT_EQ(SSP::compute_cone_indices(m, angle, matching, check), SSP::OK);
+  sum_after = 0;
+  for(Vertex v : vertices(m)) { EXPECT_EQ(get(check, v), get(cone, v)); sum_after += get(cone, v); }
+  EXPECT_EQ(sum_after, sum);
 }
