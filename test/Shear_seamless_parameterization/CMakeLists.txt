@@ -24,7 +24,7 @@ else()  # the pictures need libpng
   ssp_gtest(test_mesh_io test_mesh_io.cpp)
 endif()
 ssp_gtest(test_field_cut test_field_cut.cpp test_prescribed_cones.cpp)
-ssp_gtest(test_layout test_layout.cpp test_given_map.cpp test_library_api.cpp)
+ssp_gtest(test_layout test_layout.cpp test_given_map.cpp test_library_api.cpp test_quads.cpp)
 
 # The programs, as a user runs them: one CTest per case of test_programs.sh (each case checks
 # what one option changes, or that a bad input or output is refused with a named reason and no file).

@@ -1,0 +1,355 @@
+// Tests of the quad-mesh stage (issue 14): quad extraction from generated integer-grid maps
+// (a cube with its 8 cones, tori with straight and twisted seams, planar patches with the
+// boundary on integer lines, maps that are not integer-grid maps) and the quad quality measures.
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
+#include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
+
+#include "generated_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace SSP = CGAL::Shear_seamless_parameterization;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef Kernel::Point_3 Point_3;
+typedef Kernel::Point_2 Point_2;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Property_map<halfedge_descriptor, Point_2> UV_map;
+
+UV_map corner_uv(Mesh& m) { return m.add_property_map<halfedge_descriptor, Point_2>("h:uv", Point_2(0, 0)).first; }
+
+// the cone index of every vertex from its UV angle sum, in quarter turns: 4 - (angle sum) / (pi / 2)
+// inside, 2 - ... on the boundary (the sign convention of "v:cone_index", the angle defect: a
+// cube corner, angle 3 pi / 2, has index +1)
+std::vector<int> cone_indices(const Mesh& m, UV_map uv)
+{
+  std::vector<int> index(m.number_of_vertices(), 0);
+  for(vertex_descriptor v : m.vertices())
+  {
+    double sum = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(m.halfedge(v), m))
+    {
+      if(m.is_border(h)) continue;
+      const Point_2 p = uv[h], a = uv[m.next(h)], b = uv[m.prev(h)];
+      const auto x = a - p, y = b - p;
+      sum += std::atan2(x.x() * y.y() - x.y() * y.x(), x * y);
+    }
+    const double full = m.is_border(v) ? M_PI : 2 * M_PI;
+    index[std::size_t(v)] = int(std::lround((full - sum) / (M_PI / 2)));
+  }
+  return index;
+}
+
+// checks of every extraction: the report agrees with the mesh, every irregular interior vertex
+// is at a cone with valence 4 - index, every cone's valence is 4 - index, no folded corner
+void check_quad_mesh(const Mesh& tm, UV_map uv, const Mesh& quads, const SSP::Quad_extraction_report& r)
+{
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.manifold);
+  EXPECT_EQ(r.other_faces, 0u);
+  EXPECT_EQ(quads.number_of_faces(), r.quads);
+  EXPECT_EQ(quads.number_of_vertices(), r.vertices);
+  EXPECT_EQ(quads.number_of_edges(), r.edges);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
+  EXPECT_EQ(CGAL::is_closed(quads), r.closed);
+  for(auto f : quads.faces()) EXPECT_EQ(quads.degree(f), 4u);
+  const std::vector<int> index = cone_indices(tm, uv);
+  for(std::size_t i = 0; i < r.vertices; ++i)
+  {
+    EXPECT_EQ(std::size_t(r.valence[i]), quads.degree(Mesh::Vertex_index(Mesh::size_type(i))));
+    if(r.on_boundary[i]) continue;
+    const int cone = r.input_vertex[i] >= 0 ? index[std::size_t(r.input_vertex[i])] : 0;
+    EXPECT_EQ(r.valence[i], 4 - cone) << "quad vertex " << i;
+  }
+  for(vertex_descriptor v : tm.vertices())
+    if(index[std::size_t(v)] != 0 && !tm.is_border(v))
+    {
+      // a cone is an integer point, so a quad vertex
+      bool found = false;
+      for(std::size_t i = 0; i < r.vertices; ++i) found = found || r.input_vertex[i] == long(v);
+      EXPECT_TRUE(found) << "cone " << v << " is not a quad vertex";
+    }
+  const SSP::Quad_quality_statistics q = SSP::quad_quality(quads);
+  EXPECT_EQ(q.non_positive_corners, 0u);
+  EXPECT_GT(q.min_scaled_jacobian, 0.);
+}
+
+// the integer-grid map of the n x n cube (each face an s x s square), with each face's chart
+// turned by a quarter turns and moved by an integer vector
+void cube_map(Mesh& m, int n, int s, UV_map uv)
+{
+  ssp_test::make_cube(m, n);
+  uv = corner_uv(m);
+  const double F[6][9] = {{-1, -1, 1, 1, 0, 0, 0, 1, 0},  {-1, 1, -1, 1, 0, 0, 0, -1, 0},
+                          {1, -1, -1, 0, 1, 0, 0, 0, 1},  {-1, -1, -1, 0, 0, 1, 0, 1, 0},
+                          {-1, -1, -1, 1, 0, 0, 0, 0, 1}, {-1, 1, -1, 0, 0, 1, 1, 0, 0}};
+  for(face_descriptor f : m.faces())
+  {
+    int which = -1;
+    for(int c = 0; c < 6 && which < 0; ++c)
+    {
+      const double nx = F[c][4] * F[c][8] - F[c][5] * F[c][7], ny = F[c][5] * F[c][6] - F[c][3] * F[c][8],
+                   nz = F[c][3] * F[c][7] - F[c][4] * F[c][6];
+      bool on = true;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(m.halfedge(f), m))
+      {
+        const Point_3 p = m.point(m.target(h));
+        on = on && std::abs((p.x() - F[c][0]) * nx + (p.y() - F[c][1]) * ny + (p.z() - F[c][2]) * nz) < 1e-9;
+      }
+      if(on) which = c;
+    }
+    ASSERT_GE(which, 0);
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(m.halfedge(f), m))
+    {
+      const Point_3 p = m.point(m.target(h));
+      const double* c = F[which];
+      double u = ((p.x() - c[0]) * c[3] + (p.y() - c[1]) * c[4] + (p.z() - c[2]) * c[5]) * s / 2.;
+      double v = ((p.x() - c[0]) * c[6] + (p.y() - c[1]) * c[7] + (p.z() - c[2]) * c[8]) * s / 2.;
+      for(int k = 0; k < which; ++k)  // a quarter turn per face number
+      {
+        const double t = u;
+        u = -v;
+        v = t;
+      }
+      uv[h] = Point_2(u + 3 * which - 7, v - 2 * which + 5);
+    }
+  }
+}
+
+// a torus (nu x nv grid) with the map uv = (a u + p v, b v) (u, v in [0, 1)), seams with
+// translations (a, 0) and (p, b)
+void torus_map(Mesh& m, int nu, int nv, double a, double b, double p, UV_map uv)
+{
+  const double R = 2., r = 0.7;
+  ssp_test::make_torus(m, R, r, nu, nv);
+  uv = corner_uv(m);
+  for(face_descriptor f : m.faces())
+  {
+    std::vector<std::pair<double, double>> c;
+    std::vector<halfedge_descriptor> hs;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(m.halfedge(f), m))
+    {
+      const Point_3 q = m.point(m.target(h));
+      double u = std::atan2(q.y(), q.x()) / (2 * M_PI);
+      const double rho = std::sqrt(q.x() * q.x() + q.y() * q.y()) - R;
+      double v = std::atan2(q.z(), rho) / (2 * M_PI);
+      if(u < -1e-12) u += 1;
+      if(v < -1e-12) v += 1;
+      u = std::round(u * nu) / nu;  // the grid's own values
+      v = std::round(v * nv) / nv;
+      c.emplace_back(u, v);
+      hs.push_back(h);
+    }
+    for(int axis = 0; axis < 2; ++axis)
+    {
+      double mx = -1;
+      for(const auto& q : c) mx = std::max(mx, axis == 0 ? q.first : q.second);
+      for(auto& q : c)
+      {
+        double& x = axis == 0 ? q.first : q.second;
+        if(mx - x > 0.5) x += 1;
+      }
+    }
+    for(std::size_t i = 0; i < hs.size(); ++i) uv[hs[i]] = Point_2(a * c[i].first + p * c[i].second, b * c[i].second);
+  }
+}
+
+TEST(QuadExtraction, CubeEightValenceThreeCones)
+{
+  const int cases[][2] = {{3, 4}, {4, 4}, {4, 2}, {2, 5}, {5, 3}, {1, 3}};
+  for(const auto& c : cases)
+  {
+    const int n = c[0], s = c[1];
+    SCOPED_TRACE("cube n = " + std::to_string(n) + ", s = " + std::to_string(s));
+    Mesh m, quads;
+    UV_map uv;
+    cube_map(m, n, s, uv);
+    uv = m.property_map<halfedge_descriptor, Point_2>("h:uv").first;
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    check_quad_mesh(m, uv, quads, r);
+    EXPECT_EQ(r.quads, std::size_t(6 * s * s));
+    EXPECT_EQ(r.vertices, std::size_t(6 * s * s + 2));
+    EXPECT_TRUE(r.closed);
+    EXPECT_EQ(r.genus, 0);
+    EXPECT_EQ(r.components, 1u);
+    EXPECT_EQ(r.seam_edges, std::size_t(12 * n));
+    ASSERT_EQ(r.irregular_vertices.size(), 8u);
+    for(const auto& iv : r.irregular_vertices) EXPECT_EQ(iv.second, 3);
+    // the cells are the s x s squares of each face: scaled Jacobian 1, edge length 2 / s
+    const SSP::Quad_quality_statistics q = SSP::quad_quality(quads);
+    EXPECT_NEAR(q.min_scaled_jacobian, 1., 1e-9);
+    EXPECT_NEAR(q.mean_edge_length, 2. / s, 1e-9);
+    EXPECT_NEAR(q.fraction_within_10_degrees, 1., 1e-12);
+    // positions on the cube
+    for(auto v : quads.vertices())
+    {
+      const Point_3 p = quads.point(v);
+      EXPECT_NEAR(std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}), 1., 1e-9);
+    }
+  }
+}
+
+TEST(QuadExtraction, TorusStraightAndTwistedSeams)
+{
+  struct Case { int nu, nv; double a, b, p; };
+  const Case cases[] = {{24, 8, 12, 4, 0}, {24, 8, 10, 3, 0}, {20, 10, 8, 4, 3}, {16, 8, 16, 8, -3}, {12, 6, 12, 6, 0}};
+  for(const Case& c : cases)
+  {
+    SCOPED_TRACE("torus " + std::to_string(c.nu) + "x" + std::to_string(c.nv) + " map " + std::to_string(c.a) + ", " +
+                 std::to_string(c.b) + ", " + std::to_string(c.p));
+    Mesh m, quads;
+    UV_map uv;
+    torus_map(m, c.nu, c.nv, c.a, c.b, c.p, uv);
+    uv = m.property_map<halfedge_descriptor, Point_2>("h:uv").first;
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    check_quad_mesh(m, uv, quads, r);
+    EXPECT_EQ(r.quads, std::size_t(c.a * c.b));
+    EXPECT_EQ(r.vertices, std::size_t(c.a * c.b));
+    EXPECT_TRUE(r.closed);
+    EXPECT_EQ(r.genus, 1);
+    EXPECT_TRUE(r.irregular_vertices.empty());
+  }
+}
+
+TEST(QuadExtraction, PlanarPatchBoundaryOnIntegerLines)
+{
+  struct Case { int n; double sx, sy; int turn; };
+  const Case cases[] = {{6, 4, 4, 0}, {5, 3, 7, 1}, {4, 4, 2, 2}, {3, 1, 1, 3}};
+  for(const Case& c : cases)
+  {
+    SCOPED_TRACE("square n = " + std::to_string(c.n));
+    Mesh m, quads;
+    ssp_test::make_square(m, c.n, 1.);
+    UV_map uv = corner_uv(m);
+    for(halfedge_descriptor h : m.halfedges())
+    {
+      if(m.is_border(h)) continue;
+      const Point_3 p = m.point(m.target(h));
+      double u = p.x() * c.sx, v = p.y() * c.sy;
+      for(int k = 0; k < c.turn; ++k)
+      {
+        const double t = u;
+        u = -v;
+        v = t;
+      }
+      uv[h] = Point_2(u + 2, v - 1);
+    }
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    check_quad_mesh(m, uv, quads, r);
+    const std::size_t nx = std::size_t(c.sx), ny = std::size_t(c.sy);
+    EXPECT_EQ(r.quads, nx * ny);
+    EXPECT_EQ(r.vertices, (nx + 1) * (ny + 1));
+    EXPECT_FALSE(r.closed);
+    EXPECT_EQ(r.boundary_loops, 1u);
+    EXPECT_EQ(r.genus, 0);
+    EXPECT_EQ(CGAL::is_closed(quads), false);
+    // the four patch corners are the only irregular (boundary valence 2) vertices
+    std::size_t corners = 0;
+    for(const auto& iv : r.irregular_vertices) corners += iv.second == 2;
+    EXPECT_EQ(corners, 4u);
+    EXPECT_EQ(r.irregular_vertices.size(), 4u);
+    const SSP::Quad_quality_statistics q = SSP::quad_quality(quads);
+    EXPECT_NEAR(q.min_scaled_jacobian, 1., 1e-9);
+    EXPECT_NEAR(q.mean_aspect_ratio, std::max(c.sx, c.sy) / std::min(c.sx, c.sy), 1e-9);
+  }
+}
+
+TEST(QuadExtraction, RefusesMapsThatAreNotIntegerGridMaps)
+{
+  {  // a torus whose seam translation is not an integer
+    Mesh m, quads;
+    UV_map uv;
+    torus_map(m, 12, 6, 7.5, 3, 0, uv);
+    uv = m.property_map<halfedge_descriptor, Point_2>("h:uv").first;
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    EXPECT_EQ(r.status, SSP::Quad_extraction_status::Not_integer_grid_map) << r.message;
+    EXPECT_FALSE(r.message.empty());
+  }
+  {  // a patch whose boundary is half a unit off the integer lines
+    Mesh m, quads;
+    ssp_test::make_square(m, 4, 1.);
+    UV_map uv = corner_uv(m);
+    for(halfedge_descriptor h : m.halfedges())
+      if(!m.is_border(h)) uv[h] = Point_2(3 * m.point(m.target(h)).x() + 0.5, 3 * m.point(m.target(h)).y());
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    EXPECT_EQ(r.status, SSP::Quad_extraction_status::Boundary_not_on_iso_line) << r.message;
+  }
+  {  // a mirrored map: every triangle flipped
+    Mesh m, quads;
+    ssp_test::make_square(m, 4, 1.);
+    UV_map uv = corner_uv(m);
+    for(halfedge_descriptor h : m.halfedges())
+      if(!m.is_border(h)) uv[h] = Point_2(-3 * m.point(m.target(h)).x(), 3 * m.point(m.target(h)).y());
+    const SSP::Quad_extraction_report r = SSP::extract_quads(m, uv, quads);
+    EXPECT_EQ(r.status, SSP::Quad_extraction_status::Flipped_triangle) << r.message;
+  }
+}
+
+Mesh one_polygon(const std::vector<Point_3>& pts)
+{
+  Mesh m;
+  std::vector<vertex_descriptor> vs;
+  for(const Point_3& p : pts) vs.push_back(m.add_vertex(p));
+  m.add_face(vs);
+  return m;
+}
+
+TEST(QuadQuality, KnownValues)
+{
+  {  // unit square
+    const SSP::Quad_quality_statistics s = SSP::quad_quality(one_polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
+    EXPECT_EQ(s.faces, 1u);
+    EXPECT_EQ(s.corners, 4u);
+    EXPECT_NEAR(s.min_scaled_jacobian, 1., 1e-12);
+    EXPECT_NEAR(s.mean_angle_deviation, 0., 1e-9);
+    EXPECT_NEAR(s.mean_aspect_ratio, 1., 1e-12);
+    EXPECT_NEAR(s.fraction_within_10_degrees, 1., 1e-12);
+    EXPECT_NEAR(s.edge_length_deviation, 0., 1e-9);
+  }
+  {  // rhombus with angles 60 and 120 degrees, in a tilted plane
+    const double c = 0.5, sn = std::sqrt(3.) / 2;
+    auto tilt = [](double x, double y) { return Point_3(x, y * std::cos(0.3), y * std::sin(0.3)); };
+    std::vector<SSP::Quad_cell_quality> per_face;
+    const SSP::Quad_quality_statistics s =
+      SSP::quad_quality(one_polygon({tilt(0, 0), tilt(1, 0), tilt(1 + c, sn), tilt(c, sn)}), &per_face);
+    ASSERT_EQ(per_face.size(), 1u);
+    EXPECT_NEAR(s.min_scaled_jacobian, sn, 1e-12);
+    ASSERT_EQ(per_face[0].corner_angles.size(), 4u);
+    EXPECT_NEAR(per_face[0].corner_angles[0], 60., 1e-9);
+    EXPECT_NEAR(per_face[0].corner_angles[1], 120., 1e-9);
+    EXPECT_NEAR(per_face[0].corner_angles[2], 60., 1e-9);
+    EXPECT_NEAR(per_face[0].corner_angles[3], 120., 1e-9);
+    EXPECT_NEAR(s.mean_angle_deviation, 30., 1e-9);
+    EXPECT_NEAR(s.fraction_within_10_degrees, 0., 1e-12);
+    EXPECT_NEAR(s.mean_aspect_ratio, 1., 1e-12);
+  }
+  {  // 2 x 1 rectangle, and a non-convex quad (a folded corner)
+    const SSP::Quad_quality_statistics r = SSP::quad_quality(one_polygon({{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}}));
+    EXPECT_NEAR(r.mean_aspect_ratio, 2., 1e-12);
+    EXPECT_NEAR(r.min_scaled_jacobian, 1., 1e-12);
+    const SSP::Quad_quality_statistics d =
+      SSP::quad_quality(one_polygon({{0, 0, 0}, {2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0}}));
+    EXPECT_EQ(d.non_positive_corners, 1u);
+    EXPECT_LT(d.min_scaled_jacobian, 0.);
+    const std::string json = d.to_json();
+    EXPECT_NE(json.find("\"min_scaled_jacobian\": -"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"fraction_within_10_deg\""), std::string::npos);
+  }
+}
+
+} // namespace
