@@ -1,18 +1,24 @@
 // Tests of the quad-mesh stage (issue 14): quad extraction from generated integer-grid maps
 // (a cube with its 8 cones, tori with straight and twisted seams, planar patches with the
-// boundary on integer lines, maps that are not integer-grid maps) and the quad quality measures.
+// boundary on integer lines, maps that are not integer-grid maps), the quad quality measures,
+// and the whole chain parameterize() -> integer-grid map -> quads on small meshes.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Shear_seamless_parameterization/Integer_grid_map.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
+#include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #include "generated_meshes.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
+#include <iostream>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -350,6 +356,109 @@ TEST(QuadQuality, KnownValues)
     EXPECT_NE(json.find("\"min_scaled_jacobian\": -"), std::string::npos) << json;
     EXPECT_NE(json.find("\"fraction_within_10_deg\""), std::string::npos);
   }
+}
+
+// parameterize() -> compute_integer_grid_map() -> extract_quads(), with the checks of every
+// extraction and the cones of the run ("v:cone_index": valence 4 - index)
+struct Chain
+{
+  SSP::Integer_grid_report grid;
+  SSP::Quad_extraction_report extraction;
+  SSP::Quad_quality_statistics quality;
+  Mesh quads;
+  double parameterize_seconds = 0.;
+};
+
+void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c, const std::string& tag)
+{
+  SSP::Parameterization_options options;
+  options.shear_weight = shear_weight;
+  UV_map uv = corner_uv(m);
+  const auto t0 = std::chrono::steady_clock::now();
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << tag << ": " << pr.message;
+  c.parameterize_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SSP::Integer_grid_options go;
+  go.target_quads = target_quads;
+  c.grid = SSP::quad_mesh_from_seamless_map(m, uv, c.quads, go, &c.extraction);
+  ASSERT_TRUE(c.grid.ok) << tag << ": " << c.grid.message;
+  EXPECT_EQ(c.grid.unsatisfiable, 0u);
+  EXPECT_EQ(c.grid.flipped_faces, 0u);
+  // the extraction's checks on the integer-grid map that was extracted
+  Mesh copy = m;
+  UV_map guv = corner_uv(copy);
+  {
+    Mesh tmp;
+    SSP::Seamless_space<Mesh> space;
+    ASSERT_EQ(space.build(m, m.property_map<Mesh::Edge_index, bool>("e:on_seam").first,
+                          m.property_map<face_descriptor, double>("f:frame_angle").first,
+                          m.property_map<Mesh::Edge_index, int>("e:matching").first), SSP::OK);
+    SSP::Integer_grid_options again = go;
+    again.quad_size = c.grid.quad_size;
+    again.max_refinements = 0;
+    const SSP::Integer_grid_report r2 = SSP::compute_integer_grid_map(m, space, uv, guv, again);
+    ASSERT_TRUE(r2.ok) << r2.message;
+    const SSP::Quad_extraction_report q2 = SSP::extract_quads(copy, guv, tmp);
+    check_quad_mesh(copy, guv, tmp, q2);
+    EXPECT_EQ(q2.quads, c.extraction.quads);
+  }
+  const SSP::Quad_extraction_report& q = c.extraction;
+  EXPECT_TRUE(q.manifold);
+  EXPECT_TRUE(q.closed == CGAL::is_closed(m));
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+  std::size_t cones_seen = 0;
+  for(std::size_t i = 0; i < q.vertices; ++i)
+  {
+    if(q.input_vertex[i] < 0 || q.on_boundary[i]) continue;
+    const int index = cone[vertex_descriptor(Mesh::size_type(q.input_vertex[i]))];
+    if(index != 0) ++cones_seen;
+    EXPECT_EQ(q.valence[i], 4 - index) << tag << ": quad vertex " << i;
+  }
+  std::size_t interior_cones = 0;
+  for(vertex_descriptor v : m.vertices()) interior_cones += cone[v] != 0 && !m.is_border(v);
+  EXPECT_EQ(cones_seen, interior_cones) << tag;
+  c.quality = SSP::quad_quality(c.quads);
+  EXPECT_EQ(c.quality.non_positive_corners, 0u) << tag;
+  std::cout << tag << ": " << pr.field.cones << " cones, h " << c.grid.quad_size << ", " << q.quads << " quads, "
+            << q.irregular_vertices.size() << " irregular, genus " << q.genus << ", parameterize "
+            << c.parameterize_seconds << " s, quantize+extract " << c.grid.seconds << " s (extract " << q.seconds
+            << " s), rounded " << c.grid.rounded << " implied " << c.grid.implied << ", quality " << c.quality.to_json()
+            << std::endl;
+}
+
+TEST(QuadPipeline, GeneratedCubeAndTorus)
+{
+  {
+    Mesh m;
+    ssp_test::make_cube(m, 6);
+    Chain c;
+    run_chain(m, 10., 150, c, "cube");
+    EXPECT_EQ(c.extraction.genus, 0);
+    EXPECT_TRUE(c.extraction.closed);
+  }
+  {
+    Mesh m;
+    ssp_test::make_torus(m, 2., 0.7, 36, 12);
+    Chain c;
+    run_chain(m, 10., 200, c, "torus");
+    EXPECT_EQ(c.extraction.genus, 1);
+    EXPECT_TRUE(c.extraction.closed);
+  }
+}
+
+TEST(QuadPipeline, DemoEightIsoAgainstIsoShear)
+{
+  Mesh m;
+  SSP::Read_report rr;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(std::string(SSP_DEMO_MESH_DIR) + "/eight.off", m, SSP::Read_options(), &rr, &msg), SSP::OK)
+    << msg;
+  Mesh m2 = m;
+  Chain iso, shear;
+  run_chain(m, 0., 400, iso, "eight iso");
+  run_chain(m2, 10., 400, shear, "eight iso+shear");
+  EXPECT_EQ(iso.extraction.genus, 2);
+  EXPECT_EQ(shear.extraction.genus, 2);
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_QUAD_EXTRACTION_H
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_QUAD_EXTRACTION_H
 
+#include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/internal/quad_fixed_point.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -816,6 +818,41 @@ Quad_extraction_report extract_quads(const TriangleMesh& tm, CornerUVMap uv, CGA
 {
   internal::Quad_extractor<TriangleMesh, CornerUVMap, Point_3> extractor(tm, uv, options);
   return extractor.run(quads);
+}
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// writes a polygon mesh (the quad mesh of `extract_quads()`) as OBJ (`v` and `f` records, the
+/// vertices in index order), atomically with `write_file_atomically()`.
+/// \tparam Point_3 the point type of the mesh
+/// \param filename the file to write
+/// \param pm the mesh
+/// \param message if not null, receives a sentence on failure
+/// \return `OK` or `ERROR_CANNOT_WRITE_FILE`
+template <class Point_3>
+Error_code write_quad_mesh_obj(const std::string& filename, const CGAL::Surface_mesh<Point_3>& pm,
+                               std::string* message = nullptr)
+{
+  return write_file_atomically(
+    filename,
+    [&](std::FILE* f) {
+      std::vector<std::size_t> index(pm.number_of_vertices() + pm.number_of_removed_vertices(), 0);
+      std::size_t next_index = 1;
+      for(auto v : pm.vertices())
+      {
+        index[std::size_t(v)] = next_index++;
+        const auto& p = pm.point(v);
+        if(std::fprintf(f, "v %.17g %.17g %.17g\n", double(p.x()), double(p.y()), double(p.z())) < 0) return false;
+      }
+      for(auto fc : pm.faces())
+      {
+        if(std::fputc('f', f) == EOF) return false;
+        for(auto v : CGAL::vertices_around_face(pm.halfedge(fc), pm))
+          if(std::fprintf(f, " %zu", index[std::size_t(v)]) < 0) return false;
+        if(std::fputc('\n', f) == EOF) return false;
+      }
+      return true;
+    },
+    message);
 }
 
 } // namespace Shear_seamless_parameterization
