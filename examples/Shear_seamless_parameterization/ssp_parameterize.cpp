@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/png.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
+#include <CGAL/Shear_seamless_parameterization/Integer_grid_map.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize_components.h>
 
@@ -47,6 +48,7 @@ static void usage(std::ostream& out)
          "                        [--feature-edges detected|polylines|both]\n"
          "                        [--checkerboard F.png] [--theta-map F.png] [--uv-layout F.png] [--figure F.png]\n"
          "                        [--image-size N] [--view DX,DY,DZ[,UX,UY,UZ]]\n"
+         "                        [--quads QUADS.obj [--quad-size H | --quads-target N]]\n"
          "  INPUT            a mesh (OFF, OBJ, PLY, STL); polygons are triangulated, each connected component\n"
          "                   is parametrized on its own; default: " << SSP_DEFAULT_MESH << "\n"
          "  -o FILE          write the mesh with UVs (v, vt, f v/vt): the input's vertices in the input's order,\n"
@@ -68,7 +70,10 @@ static void usage(std::ostream& out)
          "                   otherwise checkerboard and theta map; theta and tau under each (PNG)\n"
          "  --image-size N   pictures of N x N pixels, 16 to 8192 (default 800)\n"
          "  --view D[,U]     look along direction D (with up vector U) instead of the default view\n"
-         "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n";
+         "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n"
+         "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ)\n"
+         "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
+         "  --quads-target N about N quads (default 1000)\n";
 }
 
 // The energies of --energy: option value, table label, regularizer.
@@ -174,6 +179,8 @@ struct Program
   double shear_weight = 10.;
   int max_iterations = 100;
   bool compare = false, quiet = false, repair = false;
+  std::string quads_obj;             // --quads
+  SSP::Integer_grid_options quad_options;
   // results
   std::vector<std::string> read_notes;
   std::vector<Run> runs;
@@ -214,6 +221,9 @@ struct Program
         if(!(std::hypot(view[0], view[1], view[2]) > 0.)) throw ssp_cli::Usage_error("--view: the direction is zero");
       }
       else if(a == "--quiet") quiet = true;
+      else if(a == "--quads") quads_obj = args.value();
+      else if(a == "--quad-size") quad_options.quad_size = ssp_cli::parse_double(a, args.value(), 1e-300, 1e300);
+      else if(a == "--quads-target") quad_options.target_quads = std::size_t(ssp_cli::parse_integer(a, args.value(), 1, 100000000));
       else args.take_input(input);
     }
     if(compare && !(shear_weight > 0.))
@@ -226,6 +236,7 @@ struct Program
     outputs.add("--theta-map", theta_png);
     outputs.add("--uv-layout", layout_png);
     outputs.add("--figure", figure_png);
+    outputs.add("--quads", quads_obj);
     outputs.check({input});
   }
 
@@ -368,6 +379,15 @@ struct Program
         return fail("-o " + output + ": " + message);
       written.push_back(output);
       std::cout << "wrote " << output << "\n";
+    }
+    if(!quads_obj.empty())
+    {
+      SSP::Quad_mesh_output quads;
+      const bool ok = SSP::write_quads_of_seamless_map(sm, corner_uv, quads_obj, quad_options, quads, message);
+      std::cout << quads.summary();
+      if(!ok) return fail("--quads " + quads_obj + ": " + message);
+      written.push_back(quads_obj);
+      std::cout << "wrote " << quads_obj << "\n";
     }
     if(!checkerboard_png.empty() || !theta_png.empty() || !layout_png.empty() || !figure_png.empty())
     {

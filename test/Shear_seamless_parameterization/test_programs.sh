@@ -391,6 +391,44 @@ case_field_and_cut_options() {
   refused "$FIELD" "$DEMO/fandisk.off" -o no/such/prefix
 }
 
+# ---- ssp_parameterize --quads (issue 14) -----------------------------------------------------
+
+# a closed all-quad manifold OBJ with Euler characteristic $2 (python3 check); prints "F V"
+check_quad_obj() {
+  python3 - "$1" "$2" <<'PY' || fail "$1 is not a closed quad mesh with Euler characteristic $2"
+import sys
+from collections import Counter
+vs, fs = 0, []
+for line in open(sys.argv[1]):
+    t = line.split()
+    if not t: continue
+    if t[0] == 'v': vs += 1
+    elif t[0] == 'f': fs.append([int(x.split('/')[0]) for x in t[1:]])
+assert fs and all(len(f) == 4 for f in fs), "not all quads"
+directed = Counter((f[i], f[(i + 1) % 4]) for f in fs for i in range(4))
+assert all(c == 1 for c in directed.values()), "a directed edge twice (not oriented manifold)"
+assert all((b, a) in directed for (a, b) in directed), "a boundary edge"
+e = len(directed) // 2
+assert vs - e + len(fs) == int(sys.argv[2]), "Euler characteristic %d" % (vs - e + len(fs))
+print(len(fs), vs)
+PY
+}
+
+case_quads_writes_a_closed_quad_mesh() {
+  "$P" "$E8" --quiet --quads q.obj --quads-target 400 > out.txt || fail "--quads failed: $(cat out.txt)"
+  grep -q '^quads .* genus 2, closed, manifold' out.txt || fail "no quads line: $(cat out.txt)"
+  grep -q '^quality ' out.txt || fail "no quality line: $(cat out.txt)"
+  read -r f1 v1 < <(check_quad_obj q.obj -2)
+  # a smaller quad size gives more quads
+  "$P" "$E8" --quiet --quads q2.obj --quad-size 0.03 > out2.txt || fail "--quad-size failed: $(cat out2.txt)"
+  read -r f2 v2 < <(check_quad_obj q2.obj -2)
+  [ "$f2" -gt "$f1" ] || fail "--quad-size 0.03 gave $f2 quads, --quads-target 400 gave $f1"
+  refused "$P" "$E8" --quads q3.obj --quad-size 0
+  refused "$P" "$E8" --quads q3.obj --quads-target x
+  refused "$P" "$E8" --quads no/such/dir/q.obj
+  [ ! -e q3.obj ] || fail "a refused run wrote q3.obj"
+}
+
 # ---- with ../shared ------------------------------------------------------------------------
 
 case_shared_camelhead_flip_free() {

@@ -45,9 +45,9 @@ struct Integer_grid_options
   std::size_t target_quads = 1000;
   /// whether boundary edges (those within 20 degrees of a UV axis) are put on integer iso-lines
   bool boundary_on_iso_lines = true;
-  /// when the rounded map flips a triangle, the quantization is redone with `h` times
-  /// `refinement_factor`, at most this many times
-  int max_refinements = 3;
+  /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
+  /// quantization is redone with `h` times `refinement_factor`, at most this many times
+  int max_refinements = 5;
   /// the factor of `h` for each refinement
   double refinement_factor = 0.75;
 };
@@ -434,6 +434,16 @@ public:
       disp += std::abs(x[w] - C(xs[Eigen::Index(2 * w)], xs[Eigen::Index(2 * w + 1)]));
     }
     r.mean_displacement = n > 0 ? disp / double(n) : 0.;
+    // snap to integers as extract_quads() does (within 1e-9 max(1, max |uv|)), so that the
+    // orientation test below sees the map the extraction will see: a triangle squeezed onto an
+    // iso-line by the rounding is degenerate there, and counts as flipped here
+    double extent = 1.;
+    for(const C& c : x) extent = (std::max)(extent, (std::max)(std::abs(c.real()), std::abs(c.imag())));
+    auto snap = [&](double v) {
+      const double rv = std::round(v);
+      return std::abs(v - rv) <= 1e-9 * extent ? rv : v;
+    };
+    for(C& c : x) c = C(snap(c.real()), snap(c.imag()));
     double worst = 0.;
     for(std::size_t i = 0; i < nr; ++i)
       if(state[i] == 1 || state[i] == 2)
@@ -476,9 +486,10 @@ public:
 /// Cholesky factorization, the constraints added through its Schur complement), after
 /// mixed-integer quadrangulation \cgalCite{bommes2009mixed}. A global translation is free.
 /// Constraints implied by the rounded ones are recognized (a vanishing Schur pivot). The
-/// rounded map is checked for flipped triangles (exact orientation); if it flips, the
+/// rounded map is checked for flipped triangles (exact orientation, after the snapping of
+/// `extract_quads()`); if it flips or a constraint could not be made integral, the
 /// quantization is redone with a finer grid (`Integer_grid_options::refinement_factor`), and
-/// if it still flips the report says so and `out` is not written.
+/// if it still fails the report says so and `out` is not written.
 /// \tparam TriangleMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
 ///         (corner at `target(h)` in `face(h)`), e.g. as `parameterize()` writes it
@@ -516,7 +527,7 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
   {
     r = q.run(h);
     r.attempts = attempt + 1;
-    if(r.ok || r.flipped_faces == 0) break;  // only flips are repaired by refining
+    if(r.ok) break;  // flips, and roundings that leave a dependent constraint non-integral, are retried on a finer grid
     h *= options.refinement_factor;
   }
   if(r.ok)
