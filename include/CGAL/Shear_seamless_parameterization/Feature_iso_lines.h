@@ -218,16 +218,15 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
   };
 
   // 1. candidate edges: aligned in every adjacent face, the faces agreeing on the axis
-  struct Candidate { std::size_t edge; Side side; int axis; double angle; };
+  // (the axis in each adjacent face's own chart is kept for the per-face rule below)
+  struct Candidate { std::size_t edge; Side side; int axis; double angle; std::vector<std::pair<std::size_t, int>> faces; };
   std::vector<Candidate> candidates;
-  std::vector<char> is_feature(ne, 0);
   for(std::size_t ei = 0; ei < ne; ++ei)
   {
     const auto e = idx.edge_list[ei];
     if(!get(feature, e)) continue;
-    is_feature[ei] = 1;
     ++rep.feature_edges;
-    Candidate c{ei, Side(), -1, 0.};
+    Candidate c{ei, Side(), -1, 0., {}};
     bool ok = true;
     for(halfedge_descriptor h : {halfedge(e, tm), opposite(halfedge(e, tm), tm)})
     {
@@ -237,6 +236,7 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
       double angle = 0.;
       classify(s, axis, angle);
       if(angle > max_misalignment) { ok = false; break; }
+      c.faces.emplace_back(s.face, axis);
       if(c.axis < 0) { c.side = s; c.axis = axis; c.angle = angle; continue; }
       // the other side: the same axis up to the seam's rotation
       const int k = space.seam_rotation(e);
@@ -251,18 +251,7 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
   {
     std::vector<std::vector<std::pair<std::size_t, int>>> of_face(nf);  // (candidate, axis in that face)
     for(std::size_t c = 0; c < candidates.size(); ++c)
-    {
-      const auto e = idx.edge_list[candidates[c].edge];
-      for(halfedge_descriptor h : {halfedge(e, tm), opposite(halfedge(e, tm), tm)})
-      {
-        if(is_border(h, tm)) continue;
-        const Side s = side_of(h);
-        int axis = 0;
-        double angle = 0.;
-        classify(s, axis, angle);
-        of_face[s.face].emplace_back(c, axis);
-      }
-    }
+      for(const auto& fa : candidates[c].faces) of_face[fa.first].emplace_back(c, fa.second);
     for(std::size_t f = 0; f < nf; ++f)
       for(std::size_t a = 0; a < of_face[f].size(); ++a)
         for(std::size_t b = a + 1; b < of_face[f].size(); ++b)
