@@ -67,7 +67,7 @@ static void usage(std::ostream& out)
          "  --feature-edges S  align the field with the detected sharp edges, the OBJ's l polylines (edges of\n"
          "                   the mesh), or both (default)\n"
          "  --features M     iso: the field is aligned with the feature edges and each is an iso-line of the\n"
-         "                   map (u or v constant along it; default); align: the field only; off: neither\n"
+         "                   map (u or v constant along it); align: the field only (default); off: neither\n"
          "  --feature-angle A  dihedral angle in degrees (0-180) above which an edge is sharp (default 60)\n"
          "  --field F        the cross field: smooth (smoothest, default) or curvature (aligned with the principal\n"
          "                   curvature directions, weight --curvature-weight, nearby cones merged, paper Fig. 11)\n"
@@ -190,7 +190,7 @@ static std::string json_of(const SSP::Parameterization_report& r)
 struct Program
 {
   // options
-  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", features = "iso", field = "smooth";
+  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", features = "align", field = "smooth";
   std::string checkerboard_png, theta_png, layout_png, figure_png;
   int image_size = 800;
   std::vector<double> view;

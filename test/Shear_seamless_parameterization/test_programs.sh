@@ -582,11 +582,13 @@ case_features_iso_align_off_and_feature_angle() {
   aligned() { sed -n 's/^field .* \([0-9]*\) faces aligned.*/\1/p' "$1"; }
   [ "$(iso_edges iso.json)" -gt 600 ] || fail "--features iso: $(iso_edges iso.json) iso-line edges on fandisk"
   [ "$(iso_edges align.json)" = 0 ] || fail "--features align still constrains the map"
+  "$P" "$F" --max-iterations 0 --json default.json > /dev/null 2>&1 || fail "the default failed"
+  [ "$(iso_edges default.json)" = 0 ] || fail "the default (align) constrains the map"
   [ "$(aligned align.txt)" -gt 0 ] || fail "--features align does not align the field"
   [ "$(aligned off.txt)" = 0 ] || fail "--features off still aligns the field: $(aligned off.txt)"
   [ "$(json iso.json "j['options']['features']")" = iso ] || fail "options.features not in the JSON"
-  "$P" "$F" --max-iterations 0 --feature-angle 20 --json a20.json > /dev/null 2>&1 || fail "--feature-angle 20 failed"
-  "$P" "$F" --max-iterations 0 --feature-angle 100 --json a100.json > /dev/null 2>&1 || fail "--feature-angle 100 failed"
+  "$P" "$F" --max-iterations 0 --features iso --feature-angle 20 --json a20.json > /dev/null 2>&1 || fail "--feature-angle 20 failed"
+  "$P" "$F" --max-iterations 0 --features iso --feature-angle 100 --json a100.json > /dev/null 2>&1 || fail "--feature-angle 100 failed"
   [ "$(iso_edges a20.json)" -gt "$(iso_edges iso.json)" ] || fail "--feature-angle 20 did not add feature edges"
   [ "$(iso_edges a100.json)" -lt "$(iso_edges iso.json)" ] || fail "--feature-angle 100 did not remove feature edges"
   refused "$P" "$F" --features some
