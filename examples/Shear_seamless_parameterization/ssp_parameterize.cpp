@@ -67,7 +67,8 @@ static void usage(std::ostream& out)
          "  --feature-edges S  align the field with the detected sharp edges, the OBJ's l polylines (edges of\n"
          "                   the mesh), or both (default)\n"
          "  --features M     iso: the field is aligned with the feature edges and each is an iso-line of the\n"
-         "                   map (u or v constant along it); align: the field only (default); off: neither\n"
+         "                   map (u or v constant along it; default; released where no injective layout keeps\n"
+         "                   them, reported); align: the field only; off: neither\n"
          "  --feature-angle A  dihedral angle in degrees (0-180) above which an edge is sharp (default 60)\n"
          "  --field F        the cross field: smooth (smoothest, default) or curvature (aligned with the principal\n"
          "                   curvature directions, weight --curvature-weight, nearby cones merged, paper Fig. 11)\n"
@@ -173,6 +174,7 @@ static std::string json_of(const SSP::Parameterization_report& r)
     << ", \"feature_edges\": " << r.iso_lines.feature_edges << ", \"iso_line_edges\": " << r.iso_lines.constrained_edges
     << ", \"iso_line_skipped_edges\": " << r.iso_lines.misaligned_edges + r.iso_lines.corner_conflicts
     << ", \"iso_line_released_curves\": " << r.iso_lines.released_curves
+    << ", \"iso_line_released_for_layout\": " << r.iso_lines.released_for_layout
     << ", \"theta_mean\": " << json_number(r.distortion.theta_stats.mean)
     << ", \"theta_max\": " << json_number(r.distortion.theta_stats.max) << ", \"tau_mean\": " << json_number(r.distortion.tau_stats.mean)
     << ", \"k_mean\": " << json_number(r.distortion.k_stats.mean) << ", \"xi_mean\": " << json_number(r.distortion.xi_stats.mean)
@@ -190,7 +192,7 @@ static std::string json_of(const SSP::Parameterization_report& r)
 struct Program
 {
   // options
-  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", features = "align", field = "smooth";
+  std::string input = SSP_DEFAULT_MESH, output, json, energy = "iso", feature_edges = "both", features = "iso", field = "smooth";
   std::string checkerboard_png, theta_png, layout_png, figure_png;
   int image_size = 800;
   std::vector<double> view;
@@ -477,7 +479,8 @@ struct Program
     if(r.iso_lines.feature_edges > 0)
       std::cout << "iso-lines   " << r.iso_lines.constrained_edges << " of " << r.iso_lines.feature_edges
                 << " feature edges (not aligned with the field " << r.iso_lines.misaligned_edges << ", at acute corners "
-                << r.iso_lines.corner_conflicts << ", curves released " << r.iso_lines.released_curves << ")\n";
+                << r.iso_lines.corner_conflicts << ", curves released " << r.iso_lines.released_curves
+                << ", released for the layout " << r.iso_lines.released_for_layout << ")\n";
     std::cout << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
               << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling << "\n\n";
     std::cout << "| configuration | theta | tau | k | xi | it | Hess s/it | solve s/it | total s | flipped |\n"
@@ -544,10 +547,14 @@ struct Program
     log("pictures");
     SSP::Figure_options fo;
     fo.width = fo.height = image_size;
-    auto render_mesh_of = [](const Surface_mesh& mesh) {
+    auto render_mesh_of = [this](const Surface_mesh& mesh) {
       const auto uv = mesh.property_map<halfedge_descriptor, Point_2>("h:uv").first;
       const auto cones = mesh.property_map<Surface_mesh::Vertex_index, int>("v:cone_index").first;
-      return SSP::make_render_mesh(mesh, uv, cones);
+      SSP::Render_mesh r = SSP::make_render_mesh(mesh, uv, cones);
+      // with --features iso the feature curves are drawn (they are iso-lines: paper Figs. 9-10)
+      const auto sharp = mesh.property_map<Surface_mesh::Edge_index, bool>("e:sharp");
+      if(features == "iso" && sharp.second) SSP::set_feature_edges(r, mesh, sharp.first);
+      return r;
     };
     const SSP::Render_mesh rm = render_mesh_of(sm);
     fo.view = SSP::Orthographic_view::fitting(rm);

@@ -49,6 +49,17 @@ void expect_valid_cut(Pipeline& p, const std::string& name)
     EXPECT_TRUE(on) << name << ": cone " << v << " of index " << get(p.cone, v) << " is not on the seam";
   }
   EXPECT_LT(p.random_residual(), 1e-12) << name;
+  // short expressions (one translation unknown per arc piece): a wedge is a combination of the
+  // translations at its cut node, not of a chain through the cut tree (cheese.off, 1310 cones:
+  // 243 terms at most and 6.8 on average when the translations were implicit in the wedges)
+  std::size_t most = 0, sum = 0;
+  for(std::size_t w = 0; w < p.space.wedge_count(); ++w)
+  {
+    most = (std::max)(most, p.space.terms(w).size());
+    sum += p.space.terms(w).size();
+  }
+  EXPECT_LE(most, 24u) << name;
+  EXPECT_LE(double(sum), 2.5 * double(p.space.wedge_count())) << name;
 }
 
 } // namespace

@@ -1003,6 +1003,7 @@ void expect_features_are_iso_lines(const std::string& file, std::size_t max_skip
   EXPECT_EQ(r.iso_lines.constrained_edges + skipped, r.iso_lines.feature_edges) << file;
   EXPECT_LE(skipped, max_skipped) << file;
   EXPECT_EQ(r.iso_lines.released_curves, 0u) << file << ": " << r.iso_lines.message;
+  EXPECT_EQ(r.iso_lines.released_for_layout, 0u) << file << ": " << r.iso_lines.message;
   // every constrained edge is axis-aligned (both sides: 2 halfedges per edge, 1 on the border)
   EXPECT_LE(a.not_aligned, 2 * skipped) << file << " worst " << a.worst;
   EXPECT_EQ(r.flipped_faces, 0u) << file;
@@ -1036,6 +1037,32 @@ TEST(Feature_iso_lines, box_edges_are_iso_lines_exactly_and_only_with_the_option
 TEST(Feature_iso_lines, fandisk_feature_curves_are_iso_lines)
 {
   expect_features_are_iso_lines(ssp_test::demo_dir() + "/fandisk.off", 3);
+}
+
+// hand.off (CGAL's demo data): an organic mesh with 128 edges above 60 degrees; with all of them
+// iso-lines the layout stays tangled, so the pipeline (iso-lines are its default) releases those
+// near the faces left flipped and keeps the others
+TEST(Feature_iso_lines, released_near_the_faces_a_layout_cannot_untangle)
+{
+  EXPECT_TRUE(SSP::Parameterization_options().feature_iso_lines);
+  Mesh m;
+  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/hand.off", m), SSP::OK);
+  SSP::Parameterization_options o;
+  o.newton.max_iterations = 5;
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  SSP::Parameterization_report r;
+  ASSERT_EQ(SSP::parameterize(m, uv, o, &r), SSP::OK) << r.message;
+  EXPECT_EQ(r.flipped_faces, 0u);
+  EXPECT_LT(r.seam_residual, 1e-12);
+  EXPECT_GT(r.iso_lines.feature_edges, 100u);
+  EXPECT_GT(r.iso_lines.released_for_layout, 0u);
+  EXPECT_GT(r.iso_lines.constrained_edges, 10u) << "not all released: " << r.iso_lines.message;
+  EXPECT_LE(r.iso_lines.constrained_edges + r.iso_lines.released_for_layout, r.iso_lines.feature_edges);
+  EXPECT_NE(r.iso_lines.message.find("released"), std::string::npos) << r.iso_lines.message;
+  // the kept ones are iso-lines: at most the others' halfedges are not axis-aligned
+  const Feature_alignment a = feature_alignment(m, uv);
+  EXPECT_LE(a.not_aligned, 2 * (r.iso_lines.feature_edges - r.iso_lines.constrained_edges));
+  EXPECT_GE(a.feature_halfedges - a.not_aligned, r.iso_lines.constrained_edges);
 }
 
 TEST(Feature_iso_lines, shared_cad_meshes)

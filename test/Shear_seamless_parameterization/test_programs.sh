@@ -583,7 +583,15 @@ case_features_iso_align_off_and_feature_angle() {
   [ "$(iso_edges iso.json)" -gt 600 ] || fail "--features iso: $(iso_edges iso.json) iso-line edges on fandisk"
   [ "$(iso_edges align.json)" = 0 ] || fail "--features align still constrains the map"
   "$P" "$F" --max-iterations 0 --json default.json > /dev/null 2>&1 || fail "the default failed"
-  [ "$(iso_edges default.json)" = 0 ] || fail "the default (align) constrains the map"
+  [ "$(iso_edges default.json)" = "$(iso_edges iso.json)" ] || fail "the default is not iso"
+  # hand.off: no injective layout keeps all its (spurious) feature edges as iso-lines; some are
+  # released, reported, and the map is flip-free
+  "$P" "$DEMO/hand.off" --max-iterations 0 --json hand.json > hand.txt 2> /dev/null || fail "hand.off failed"
+  [ "$(json hand.json "j['runs'][0]['iso_line_released_for_layout']")" -gt 0 ] || fail "hand.off: nothing released"
+  [ "$(iso_edges hand.json)" -gt 0 ] || fail "hand.off: every iso-line released"
+  [ "$(json hand.json "j['runs'][-1]['flipped_faces']")" = 0 ] || fail "hand.off: flipped faces"
+  grep -q "released for the layout [1-9]" hand.txt || fail "hand.off: the iso-lines line does not say what was released"
+
   [ "$(aligned align.txt)" -gt 0 ] || fail "--features align does not align the field"
   [ "$(aligned off.txt)" = 0 ] || fail "--features off still aligns the field: $(aligned off.txt)"
   [ "$(json iso.json "j['options']['features']")" = iso ] || fail "options.features not in the JSON"

@@ -355,3 +355,46 @@ TEST(Rendering, buffers_stay_proportional_to_the_picture)
     for(int x = 0; x < figure.width(); ++x) differ += !(again(x, y) == figure(x, y));
   EXPECT_EQ(differ, 0);
 }
+
+TEST(Rendering, feature_edges_are_drawn_as_lines_of_the_given_width)
+{
+  Mesh m;
+  SSP::Render_mesh rm = planar_render_mesh(10, 0., m);
+  // the feature: the grid line x = 1/2, 10 edges from y = 0 to 1
+  auto feature = m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  for(auto e : edges(m))
+  {
+    const auto h = halfedge(e, m);
+    if(std::abs(m.point(source(h, m)).x() - 0.5) < 1e-12 && std::abs(m.point(target(h, m)).x() - 0.5) < 1e-12)
+      put(feature, e, true);
+  }
+  EXPECT_EQ(SSP::set_feature_edges(rm, m, feature), 10u);
+  SSP::Figure_options o = straight_on(400);
+  o.checker_size = 1. / 8.;
+  auto line_pixels = [&](const SSP::Figure_options& fo, int& off_line) {
+    const SSP::Rgb_image im = SSP::render_checkerboard(rm, fo);
+    int n = 0;
+    off_line = 0;
+    for(int y = 0; y < im.height(); ++y)
+      for(int x = 0; x < im.width(); ++x)
+        if(im(x, y) == fo.feature_color)
+        {
+          ++n;
+          if(std::abs(x + 0.5 - 200.) > fo.feature_line_width) ++off_line;  // x = 1/2 is column 200
+        }
+    return n;
+  };
+  int off = 0;
+  o.feature_line_width = 3.;
+  const int thin = line_pixels(o, off);
+  EXPECT_NEAR(thin, 3 * 360, 0.25 * 3 * 360);  // the square covers 360 rows
+  EXPECT_EQ(off, 0);
+  o.feature_line_width = 6.;
+  const int thick = line_pixels(o, off);
+  EXPECT_NEAR(thick, 6 * 360, 0.25 * 6 * 360);
+  EXPECT_EQ(off, 0);
+  o.feature_color = SSP::Rgb(0, 200, 0);
+  EXPECT_EQ(line_pixels(o, off), thick) << "the color is the option's";
+  o.mark_features = false;
+  EXPECT_EQ(line_pixels(o, off), 0);
+}

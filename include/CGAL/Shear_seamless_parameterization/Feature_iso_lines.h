@@ -50,6 +50,9 @@ struct Iso_line_report
   std::size_t released_curves = 0;
   std::size_t redundant_constraints = 0;  ///< constraints implied by others (a curve along a seam, closed loops)
   std::size_t removed_unknowns = 0;       ///< `dim(y) - dim(z)`
+  /// feature edges released because no locally injective initial layout was found with them
+  /// (by the pipeline: first those near the faces left flipped, then all; 0 if none was)
+  std::size_t released_for_layout = 0;
   double seconds = 0.;                    ///< construction time
   std::string message;                    ///< a sentence about the released curves (empty if none)
 };
@@ -151,6 +154,37 @@ private:
   std::vector<double> m_acc;
   std::vector<std::size_t> m_touched;
 };
+
+// Turns off the features within `rings` vertex rings of the faces of `x` that are flipped (for a
+// new attempt at a layout with fewer iso-lines); returns how many.
+template <class TriangleMesh, class EdgeBoolMap>
+std::size_t release_features_near_flipped_faces(const TriangleMesh& tm, const Seamless_problem<TriangleMesh>& problem,
+                                                const Eigen::VectorXd& x, EdgeBoolMap features, int rings)
+{
+  Mesh_indexing<TriangleMesh> idx(tm);
+  std::vector<char> near(idx.vertex_list.size(), 0);
+  std::vector<std::size_t> front;
+  for(std::size_t i = 0; i < problem.face_count(); ++i)
+    if(!(problem.jacobian(i, x).determinant() > 0.))
+      for(auto v : CGAL::vertices_around_face(halfedge(problem.space().faces_in_order()[i], tm), tm))
+        if(!near[idx.v(v)]) { near[idx.v(v)] = 1; front.push_back(idx.v(v)); }
+  for(int r = 0; r < rings; ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t vi : front)
+      for(auto u : CGAL::vertices_around_target(halfedge(idx.vertex_list[vi], tm), tm))
+        if(!near[idx.v(u)]) { near[idx.v(u)] = 1; next.push_back(idx.v(u)); }
+    front.swap(next);
+  }
+  std::size_t released = 0;
+  for(auto e : edges(tm))
+  {
+    if(!get(features, e)) continue;
+    const auto h = halfedge(e, tm);
+    if(near[idx.v(source(h, tm))] || near[idx.v(target(h, tm))]) { put(features, e, false); ++released; }
+  }
+  return released;
+}
 
 } // namespace internal
 

@@ -52,11 +52,12 @@ struct Parameterization_options
   double feature_angle = 60.;       ///< dihedral angle (degrees) above which an edge is sharp
   Feature_edges feature_edges = Feature_edges::Detected_and_user;  ///< which edges are features
   /// map the feature edges to iso-lines (u or v constant along each, exactly: constraints of the
-  /// seamless space, `compute_iso_line_subspace()`; paper, Figs. 9-10); needs the field aligned
-  /// with them (`align_to_features`). False (the default): the field is aligned, the map free.
-  /// Off by default: on 14 of CGAL's 143 demo meshes (spurious sharp edges at 60 degrees:
-  /// bull, hand, diplodocus, tripod, ...) no locally injective layout was found with them
-  bool feature_iso_lines = false;
+  /// seamless space, `compute_iso_line_subspace()`; paper, Figs. 9-10) where the mesh has
+  /// feature edges; needs the field aligned with them (`align_to_features`). When no locally
+  /// injective initial layout is found with them, the feature edges near the faces left
+  /// flipped are released, then, if needed, all (`Iso_line_report::released_for_layout`).
+  /// False: the field is aligned, the map free.
+  bool feature_iso_lines = true;
   bool cancel_adjacent_cones = true;  ///< cancel adjacent cones of opposite signs
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options

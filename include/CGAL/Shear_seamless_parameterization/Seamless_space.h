@@ -38,12 +38,14 @@ namespace Shear_seamless_parameterization {
 /// `uv(q2) - uv(p2) = R^k (uv(q1) - uv(p1))`, `R` the rotation by 90 degrees and `k` the seam's
 /// rotation from the field's matchings. These homogeneous linear constraints are eliminated
 /// exactly, in complex arithmetic (a rotation by `k` quarter turns is a multiplication by
-/// `i^k`), arc by arc along the cut, so that each wedge is a short combination of a few free
-/// wedges: `uv = R^k uv_master + translation of the seam arc`, the translation itself a
-/// combination of the free wedges at the arc's ends. Constraints around cones fix the cone
-/// points in terms of the translations, and constraints around the other branch points of the
-/// cut make translations dependent; both come out of the same elimination. One wedge is pinned
-/// at the origin to remove the translation.
+/// `i^k`), arc by arc along the cut, as `uv(q2) = R^k uv(q1) + t_a` with one translation
+/// unknown `t_a` per arc of the cut (a chain of seam edges between two nodes), so that each
+/// wedge is a short combination of a few free unknowns: `uv = R^k uv_master + t_a` along an
+/// arc. Constraints around cones fix the cone points in terms of the translations of the arcs
+/// at the cone, and constraints around the other branch points of the cut make translations
+/// dependent; both come out of the same elimination. One wedge is pinned at the origin to
+/// remove the global translation. The free unknowns `y` are the free wedges' UVs, then the
+/// free translations.
 ///
 /// The field enters through the matchings and per-face angles: faces are *combed* (each gets a
 /// number `r_f` of quarter turns so that the combed crosses agree across every non-seam edge),
@@ -72,6 +74,7 @@ public:
     std::size_t p2;  ///< wedge at the source of the edge on the second side
     std::size_t q2;  ///< wedge at the target of the edge on the second side
     int rotation;        ///< `k` in 0..3: `uv(q2) - uv(p2) = R^k (uv(q1) - uv(p1))`
+    std::size_t arc = 0;  ///< the arc of the cut (a chain of seam edges between two nodes) it belongs to
   };
 
   /// builds the space.
@@ -212,6 +215,7 @@ public:
         ++cut_degree[idx.v(target(h, tm))];
       }
     std::vector<char> done(ne, 0);
+    m_arc_count = 0;
     auto add_seam = [&](halfedge_descriptor c) {  // c: from the arc's previous vertex to the next
       const auto o = opposite(c, tm);
       const int j = signed_matching(c) + m_comb[idx.f(face(o, tm))] - m_comb[idx.f(face(c, tm))];
@@ -221,6 +225,7 @@ public:
       s.p2 = m_corner_wedge[idx.h(o)];
       s.q2 = m_corner_wedge[idx.h(prev(o, tm))];
       s.rotation = (((-j) % 4) + 4) % 4;
+      s.arc = m_arc_count;
       m_seams.push_back(s);
       m_edge_rotation[idx.e(edge(c, tm))] = idx.is_canonical(c) ? s.rotation : (4 - s.rotation) % 4;
       done[idx.e(edge(c, tm))] = 1;
@@ -233,12 +238,12 @@ public:
       {
         add_seam(c);
         const std::size_t wi = idx.v(target(c, tm));
-        if(is_node(wi)) return;
+        if(is_node(wi)) { ++m_arc_count; return; }
         halfedge_descriptor nextc = c;
         bool found = false;
         for(auto h : CGAL::halfedges_around_source(target(c, tm), tm))
           if(seam[idx.e(edge(h, tm))] && !done[idx.e(edge(h, tm))]) { nextc = h; found = true; break; }
-        if(!found) return;
+        if(!found) { ++m_arc_count; return; }
         c = nextc;
       }
     };
@@ -333,16 +338,30 @@ private:
   typedef std::vector<std::pair<std::size_t, Complex>> Expression;
 
   // Exact elimination of the seam constraints. Invariant: the expression of an eliminated
-  // wedge references free wedges only; `dependents[j]` lists eliminated wedges whose
-  // expression may reference the free wedge j (stale entries are skipped).
+  // unknown (wedge or arc translation) references free unknowns only; `dependents[j]` lists
+  // eliminated unknowns whose expression may reference the free unknown j (stale entries are
+  // skipped).
   void eliminate()
   {
+    // unknowns: the n wedges, then one translation per piece of an arc of the cut with one
+    // rotation (an arc through a cone changes its rotation there): indices n + piece
     const std::size_t n = m_wedge_count;
-    std::vector<char> eliminated(n, 0);
-    std::vector<Expression> expr(n);
-    std::vector<std::vector<std::size_t>> dependents(n);
+    std::vector<std::size_t> piece(m_seams.size(), 0);
+    std::vector<char> continues(m_seams.size(), 0);
+    std::size_t pieces = 0;
+    for(std::size_t i = 0; i < m_seams.size(); ++i)
+    {
+      const Seam_edge& s = m_seams[i];
+      continues[i] = i > 0 && m_seams[i - 1].arc == s.arc && m_seams[i - 1].rotation == s.rotation &&
+                     m_seams[i - 1].q1 == s.p1 && m_seams[i - 1].q2 == s.p2;
+      piece[i] = continues[i] ? piece[i - 1] : pieces++;
+    }
+    const std::size_t N = n + pieces;
+    std::vector<char> eliminated(N, 0);
+    std::vector<Expression> expr(N);
+    std::vector<std::vector<std::size_t>> dependents(N);
     m_redundant = 0;
-    std::vector<Complex> acc(n, 0.);
+    std::vector<Complex> acc(N, 0.);
     std::vector<std::size_t> touched;
     auto add = [&](std::size_t w, Complex c) {
       if(eliminated[w])
@@ -373,7 +392,7 @@ private:
       for(const auto& t : row) if(t.first == p) cp = t.second;
       Expression e;
       for(const auto& t : row) if(t.first != p) e.emplace_back(t.first, -t.second / cp);
-      // substitute into the eliminated wedges that reference p
+      // substitute into the eliminated unknowns that reference p
       std::vector<std::size_t> deps;
       deps.swap(dependents[p]);
       for(std::size_t d : deps)
@@ -391,39 +410,60 @@ private:
       eliminated[p] = 1;
       for(const auto& t : e) dependents[t.first].push_back(p);
     };
+    // Per seam edge, uv(q2) = R^k uv(q1) + t_arc (and the same for p at the arc's first edge;
+    // later edges share p with the previous edge's q). The explicit translation t_arc keeps the
+    // expressions short: a wedge along an arc is R^k (its master) + t_arc, a wedge at a cut node
+    // a combination of the translations of the arcs at that node. Without it (constraints on
+    // the edge differences, the translation implicit in the wedges at the arc's first node),
+    // the positions chain along the cut tree: 243 terms per wedge on cheese.off (1310 cones,
+    // genus 133), a Hessian with 58 blocks per row and 0.8 s per Newton step on 18k faces.
     Expression row;
-    for(const Seam_edge& s : m_seams)
-    {
-      const Complex rho = quarter_turns(s.rotation);
-      add(s.q2, 1.);
-      add(s.p2, -1.);
-      add(s.q1, -rho);
-      add(s.p1, rho);
+    auto constrain = [&](std::size_t w2, std::size_t w1, Complex rho, std::size_t t) {
+      add(w2, 1.);
+      add(w1, -rho);
+      add(t, -1.);
       collect(row);
-      if(row.empty()) { ++m_redundant; continue; }
+      if(row.empty()) { ++m_redundant; return; }
+      // pivot: the wedges of the constraint (w2 first), then its translation, then the largest
       std::size_t p = std::size_t(-1);
-      for(std::size_t cand : {s.q2, s.q1, s.p2, s.p1})
-        for(const auto& t : row)
-          if(t.first == cand && p == std::size_t(-1)) p = cand;
+      for(std::size_t cand : {w2, w1, t})
+        for(const auto& term : row)
+          if(term.first == cand && p == std::size_t(-1)) p = cand;
       if(p == std::size_t(-1))
       {
         double best = 0.;
-        for(const auto& t : row) if(std::abs(t.second) > best) { best = std::abs(t.second); p = t.first; }
+        for(const auto& term : row) if(std::abs(term.second) > best) { best = std::abs(term.second); p = term.first; }
       }
       pivot_on(row, p);
+    };
+    for(std::size_t i = 0; i < m_seams.size(); ++i)
+    {
+      const Seam_edge& s = m_seams[i];
+      const Complex rho = quarter_turns(s.rotation);
+      const std::size_t t = n + piece[i];
+      if(!continues[i]) constrain(s.p2, s.p1, rho, t);
+      constrain(s.q2, s.q1, rho, t);
     }
-    // pin the first free wedge at the origin
-    for(std::size_t w = 0; w < n; ++w)
-      if(!eliminated[w])
-      {
-        Expression pin(1, std::make_pair(w, Complex(1.)));
-        pivot_on(pin, w);
-        break;
-      }
-    // number the free wedges and write T
-    std::vector<std::size_t> column(n, std::size_t(-1));
+    // pin the first free wedge at the origin (the global translation)
+    {
+      std::size_t pin = std::size_t(-1);
+      for(std::size_t w = 0; w < n && pin == std::size_t(-1); ++w)
+        if(!eliminated[w]) pin = w;
+      if(pin != std::size_t(-1)) pivot_on(Expression(1, std::make_pair(pin, Complex(1.))), pin);
+      else
+        for(std::size_t w = 0; w < n; ++w)  // every wedge depends on translations: pin wedge w
+          if(!expr[w].empty()) { pivot_on(expr[w], expr[w].front().first); break; }
+    }
+    // number the free unknowns (wedges, then the translations that some wedge uses) and write T
+    std::vector<std::size_t> column(N, std::size_t(-1));
     m_free_count = 0;
     for(std::size_t w = 0; w < n; ++w) if(!eliminated[w]) column[w] = m_free_count++;
+    {
+      std::vector<char> used(N, 0);
+      for(std::size_t w = 0; w < n; ++w)
+        if(eliminated[w]) for(const auto& t : expr[w]) used[t.first] = 1;
+      for(std::size_t j = n; j < N; ++j) if(!eliminated[j] && used[j]) column[j] = m_free_count++;
+    }
     std::vector<Eigen::Triplet<double>> triplets;
     auto put_block = [&](std::size_t w, std::size_t col, Complex c) {
       const int r = int(2 * w), k = int(2 * col);
@@ -444,7 +484,7 @@ private:
   std::vector<face_descriptor> m_faces;
   std::vector<std::size_t> m_corner_wedge;
   typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<std::size_t>>::const_type m_corner_index;
-  std::size_t m_wedge_count = 0, m_free_count = 0, m_redundant = 0, m_border_loops = 0;
+  std::size_t m_wedge_count = 0, m_free_count = 0, m_redundant = 0, m_border_loops = 0, m_arc_count = 0;
   int m_euler = 0;
   std::vector<int> m_comb;
   std::vector<Eigen::Matrix2d> m_frames;

@@ -36,6 +36,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -612,7 +613,53 @@ private:
     Initial_layout_options lo = options.layout;
     if(!lo.log && options.log)
       lo.log = [&options](const std::string& line) { options.log("initial layout: " + line); };
-    code = compute_initial_layout<TriangleMesh, Solver_traits>(*problem, y, lo, &r.layout);
+    // With feature iso-lines, a layout that stays tangled releases them: first the feature
+    // edges near the faces left flipped, then all of them (the field stays aligned); reported
+    // in Iso_line_report::released_for_layout. The attempts with iso-lines get fewer
+    // untangling rounds (5, then 30): the Poisson layout with stiffening is flip-free on the CAD
+    // meshes tried; where it is not (spurious sharp edges of organic meshes, bull.off), many
+    // rounds cost more than they save.
+    std::optional<Edge_bool_map> iso_features;
+    for(int attempt = 0;; ++attempt)
+    {
+      Initial_layout_options la = lo;
+      if(space.is_restricted())
+        la.max_untangling_rounds = (std::min)(lo.max_untangling_rounds, attempt == 0 ? 5 : 30);
+      code = compute_initial_layout<TriangleMesh, Solver_traits>(*problem, y, la, &r.layout);
+      if(code != ERROR_FLIPPED_FACES || !space.is_restricted()) break;
+      const std::size_t features = r.iso_lines.feature_edges, constrained = r.iso_lines.constrained_edges;
+      if(!iso_features)
+      {
+        iso_features.emplace(get(CGAL::dynamic_edge_property_t<bool>(), tm));
+        for(auto e : edges(tm)) put(*iso_features, e, bool(get(w.features, e)));
+      }
+      std::size_t released = 0;
+      if(attempt == 0)
+        released = internal::release_features_near_flipped_faces(tm, *problem, problem->x(y), *iso_features, 2);
+      if(released == 0 || attempt > 0)
+      {
+        for(auto e : edges(tm)) if(get(*iso_features, e)) { put(*iso_features, e, false); ++released; }
+        space.restrict_to(Linear_subspace());
+        r.iso_lines = Iso_line_report();
+        r.iso_lines.feature_edges = features;
+        r.iso_lines.released_for_layout = features;
+        r.iso_lines.message = "no locally injective layout with the feature iso-lines: all released (the field stays aligned)";
+      }
+      else
+      {
+        Linear_subspace subspace;
+        const std::size_t before = r.iso_lines.released_for_layout;
+        compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines);
+        space.restrict_to(std::move(subspace));
+        r.iso_lines.feature_edges = features;
+        r.iso_lines.released_for_layout = before + released;
+        r.iso_lines.message += std::string(r.iso_lines.message.empty() ? "" : "; ") + std::to_string(released) +
+                               " feature edges near the faces the layout left flipped released";
+      }
+      if(options.log)
+        options.log("initial layout: " + std::to_string(constrained - r.iso_lines.constrained_edges) +
+                    " iso-line edges released, " + std::to_string(r.iso_lines.constrained_edges) + " kept; again");
+    }
     const std::string rounds = " after " + std::to_string(r.layout.stiffening_rounds) + " stiffening and " +
                                std::to_string(r.layout.untangling_rounds) + " untangling rounds";
     r.layout_seconds = phase.end(code == OK ? internal::flipped_faces_phrase(0) + rounds

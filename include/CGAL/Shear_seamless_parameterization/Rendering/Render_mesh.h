@@ -36,6 +36,9 @@ struct Render_mesh
   std::vector<int> cone_indices;                    ///< their indices (quarter turns)
   /// UV edges on the border of the cut mesh (seam and mesh border), per face: corner `k` to `k+1`
   std::vector<std::array<bool, 3>> cut_edge;
+  /// feature edges per face (corner `k` to `k+1`), drawn as lines by the figures
+  /// (`Figure_options::mark_features`); empty: none (`set_feature_edges()` fills it)
+  std::vector<std::array<bool, 3>> feature_edge;
 
   /// the total surface area
   double total_area() const
@@ -117,6 +120,34 @@ Render_mesh make_render_mesh(const TriangleMesh& tm, CornerUVMap corner_uv, Vert
     r.cut_edge.push_back(cut);
   }
   return r;
+}
+
+/// \ingroup PkgShearSeamlessParameterizationRendering
+/// sets `r.feature_edge` from the edges of `tm` marked in `feature` (`r` made by
+/// `make_render_mesh()` from `tm`: its faces in the order of `faces(tm)`)
+/// \tparam EdgeBoolMap a `ReadablePropertyMap` from edges to `bool`
+/// \return the number of feature edges (interior ones counted once)
+template <class TriangleMesh, class EdgeBoolMap>
+std::size_t set_feature_edges(Render_mesh& r, const TriangleMesh& tm, EdgeBoolMap feature)
+{
+  r.feature_edge.assign(r.triangles.size(), {{false, false, false}});
+  std::size_t i = 0, count = 0;
+  for(auto f : faces(tm))
+  {
+    if(i >= r.feature_edge.size()) break;
+    const auto h0 = halfedge(f, tm);
+    const std::array<decltype(h0), 3> hs{{h0, next(h0, tm), next(next(h0, tm), tm)}};
+    for(int k = 0; k < 3; ++k)
+    {
+      const auto h = hs[std::size_t(k)];
+      if(!get(feature, edge(h, tm))) continue;
+      r.feature_edge[i][std::size_t(k)] = true;
+      // each edge once: from the face of its first halfedge, or its only face
+      if(h == halfedge(edge(h, tm), tm) || is_border(opposite(h, tm), tm)) ++count;
+    }
+    ++i;
+  }
+  return count;
 }
 
 } // namespace Shear_seamless_parameterization

@@ -33,6 +33,11 @@ struct Figure_options
   double checker_squares = 1000.;  ///< with `checker_size == 0`: about this many squares on the whole surface
   double theta_max = 20.;          ///< theta (degrees) at the top of the heat color scale
   bool mark_cones = true;          ///< draw the cones (red: positive index, blue: negative)
+  /// draw the feature edges of the mesh (`Render_mesh::feature_edge`, e.g. the feature curves
+  /// made iso-lines, paper Figs. 9-10) as lines of `feature_color` on the surface
+  bool mark_features = true;
+  double feature_line_width = 2.;  ///< width of the feature lines in output pixels
+  Rgb feature_color = Rgb(235, 120, 0);   ///< color of the feature lines
   bool shading = true;             ///< Lambert shading with a light near the viewer
   std::optional<Orthographic_view> view;  ///< the camera; empty = `Orthographic_view::fitting()`
   /// the supersampled picture is drawn in horizontal strips of whole output rows, each of at
@@ -186,11 +191,45 @@ void render_surface(Rgb_image& out, int x0, int y0, const Render_mesh& m, const 
       cones.push_back({q, m.cone_indices[k] > 0 ? Rgb(230, 30, 30) : Rgb(30, 80, 230)});
     }
   }
+  // feature lines: per face with a feature edge, the screen height of the triangle over each
+  // edge (edge k from corner k to k+1), so that a sample's distance to edge k in samples is its
+  // barycentric coordinate of corner k+2 times that height
+  std::vector<std::array<double, 3>> feature_height;
+  const double half_line = 0.5 * (std::max)(o.feature_line_width, 0.) * ss;
+  if(o.mark_features && m.feature_edge.size() == m.triangles.size() && half_line > 0.)
+  {
+    feature_height.assign(m.triangles.size(), {{0., 0., 0.}});
+    for(std::size_t f = 0; f < m.triangles.size(); ++f)
+    {
+      const auto& fe = m.feature_edge[f];
+      if(!fe[0] && !fe[1] && !fe[2]) continue;
+      Eigen::Vector2d q[3];
+      for(int k = 0; k < 3; ++k) q[k] = r.project(m.positions[std::size_t(m.triangles[f][std::size_t(k)])]).head<2>();
+      const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+      const double twice_area = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+      for(int k = 0; k < 3; ++k)
+      {
+        const double len = (q[(k + 1) % 3] - q[k]).norm();
+        // an edge seen end-on (zero screen length) is not drawn
+        if(fe[std::size_t(k)] && len > 0.) feature_height[f][std::size_t(k)] = twice_area / len;
+      }
+    }
+  }
+  auto on_feature_line = [&](int f, int x, int y) {
+    if(feature_height.empty()) return false;
+    const auto& h = feature_height[std::size_t(f)];
+    if(h[0] == 0. && h[1] == 0. && h[2] == 0.) return false;
+    const Eigen::Vector3d b = r.barycentric(x, y);
+    for(int k = 0; k < 3; ++k)
+      if(h[std::size_t(k)] > 0. && b[(k + 2) % 3] * h[std::size_t(k)] <= half_line) return true;
+    return false;
+  };
   int last_face = -1;
   Rgb last_color, last_shaded;
   render_in_strips(
       out, x0, y0, width, height, ss, o.max_strip_samples, r, o.background,
       [&](int f, int x, int y) {
+        if(on_feature_line(f, x, y)) return o.feature_color;
         const Rgb c = color(f, uses_barycentric ? r.barycentric(x, y) : Eigen::Vector3d::Zero());
         if(f != last_face || !(c == last_color))  // neighbor samples mostly share face and color
         {
