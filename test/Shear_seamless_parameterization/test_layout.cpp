@@ -924,6 +924,31 @@ TEST(Initial_layout, complex_poisson_solve_equals_the_real_one)
   }
 }
 
+// Initial_layout_options::max_flipped_to_untangle: above it no untangling round is tried
+TEST(Initial_layout, max_flipped_to_untangle_gives_up_before_untangling)
+{
+  Mesh m;
+  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/cheese.off", m), SSP::OK);
+  ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  SSP::Seamless_problem<Mesh> problem(m, p.space);
+  SSP::Initial_layout_options o;
+  o.stiffening_rounds = 0;  // the Poisson layout: 282 flipped faces on cheese.off (genus 133)
+  o.local_untangling_rings = 0;
+  o.max_flipped_to_untangle = 0;
+  Eigen::VectorXd y;
+  SSP::Initial_layout_statistics st;
+  EXPECT_EQ(SSP::compute_initial_layout(problem, y, o, &st), SSP::ERROR_FLIPPED_FACES);
+  ASSERT_GT(st.flipped_after_poisson, 20u);
+  EXPECT_EQ(st.untangling_rounds, 0);
+  EXPECT_EQ(st.flipped_after_untangling, st.flipped_after_stiffening);
+  o.max_flipped_to_untangle = st.flipped_after_stiffening;  // not above it: untangled
+  o.max_untangling_rounds = 1;
+  SSP::Initial_layout_statistics st2;
+  SSP::compute_initial_layout(problem, y, o, &st2);
+  EXPECT_EQ(st2.untangling_rounds, 1);
+}
+
 // ---- Feature edges as iso-lines (issue 13, part 1) ----------------------------------------
 
 namespace {
@@ -979,10 +1004,12 @@ void make_bulged_box(Mesh& m)
   }
 }
 
-SSP::Parameterization_report run_with_features(Mesh& m, bool iso, SSP::Regularizer reg = SSP::Regularizer::Symmetric_Dirichlet)
+SSP::Parameterization_report run_with_features(Mesh& m, bool iso, SSP::Regularizer reg = SSP::Regularizer::Symmetric_Dirichlet,
+                                                double feature_angle = 60.)
 {
   SSP::Parameterization_options o;
   o.feature_iso_lines = iso;
+  o.feature_angle = feature_angle;
   o.regularizer = reg;
   auto uv = m.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
   SSP::Parameterization_report r;
@@ -990,12 +1017,12 @@ SSP::Parameterization_report run_with_features(Mesh& m, bool iso, SSP::Regulariz
   return r;
 }
 
-void expect_features_are_iso_lines(const std::string& file, std::size_t max_skipped)
+void expect_features_are_iso_lines(const std::string& file, std::size_t max_skipped, double feature_angle = 60.)
 {
   Mesh m;
   std::string message;
   ASSERT_EQ(SSP::read_triangle_mesh(file, m, SSP::Read_options(), nullptr, &message), SSP::OK) << message;
-  const SSP::Parameterization_report r = run_with_features(m, true);
+  const SSP::Parameterization_report r = run_with_features(m, true, SSP::Regularizer::Symmetric_Dirichlet, feature_angle);
   const auto uv = m.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
   const Feature_alignment a = feature_alignment(m, uv);
   const std::size_t skipped = r.iso_lines.misaligned_edges + r.iso_lines.corner_conflicts;
@@ -1070,6 +1097,8 @@ TEST(Feature_iso_lines, shared_cad_meshes)
   if(!have_shared()) GTEST_SKIP();
   for(const char* f : {"couplingdown.off", "mech-holes-shark.off", "rocker-arm2500.obj"})
     expect_features_are_iso_lines(shared_dir + "/" + f, 8);
+  // the cup's rim is sharp only below 60 degrees: 58 feature edges at 30
+  expect_features_are_iso_lines(shared_dir + "/cup_input_simple_10000.off", 8, 30.);
 }
 
 TEST(Feature_iso_lines, subspace_problem_derivatives_match_finite_differences)

@@ -75,10 +75,19 @@ public:
     for(const auto& t : input) accumulate(t.first, t.second);
     Real_row row = collect();
     if(row.empty()) return false;
-    std::size_t p = row.front().first;
-    double best = 0.;
+    // pivot: among the entries with a coefficient at least half the largest (stable: they are
+    // small rationals), the one the fewest eliminated expressions use (Markowitz: the least
+    // fill). The largest coefficient alone chained the expressions of crossing feature curves
+    // through the seams' translations: up to 775 terms per entry of y on cheese.off.
+    double largest = 0.;
+    for(const auto& t : row) largest = (std::max)(largest, std::abs(t.second));
+    std::size_t p = row.front().first, fewest = std::size_t(-1);
     for(const auto& t : row)
-      if(std::abs(t.second) >= best * (1. + 1e-12)) { best = std::abs(t.second); p = t.first; }
+      if(std::abs(t.second) >= 0.5 * largest && m_dependents[t.first].size() < fewest)
+      {
+        fewest = m_dependents[t.first].size();
+        p = t.first;
+      }
     double cp = 0.;
     for(const auto& t : row) if(t.first == p) cp = t.second;
     Real_row e;

@@ -37,6 +37,10 @@ struct Initial_layout_options
   double lambda = 0.5;              ///< area weight of the untangling energy
   int local_untangling_rings = 4;   ///< rings around flipped faces moved by the local untangling first (0: global only)
   int max_local_untangling_rounds = 5;  ///< rounds of each local attempt
+  /// with more faces than this flipped after the stiffening rounds, no untangling is tried
+  /// (`ERROR_FLIPPED_FACES` at once): the pipeline's first attempt with feature iso-lines gives
+  /// up early on a layout that is tangled everywhere (it then releases iso-lines)
+  std::size_t max_flipped_to_untangle = std::size_t(-1);
   /// solve the Poisson and stiffening systems in complex form (the energy is a Hermitian form
   /// in the complex unknowns: half the unknowns, a quarter of the entries; CHOLMOD's complex
   /// supernodal Cholesky when available, else Eigen's `SimplicialLDLT`) instead of the real
@@ -382,7 +386,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
   // 2. Untangling (global), unless the local attempt during stiffening finished.
   t0 = Clock::now();
   std::size_t flipped = st.flipped_after_stiffening;
-  if(flipped > 0)
+  if(flipped > 0 && flipped <= options.max_flipped_to_untangle)
   {
     flipped = internal::untangle<SolverTraits>(problem, y, options, st, nullptr, options.max_untangling_rounds);
     if(flipped == std::size_t(-1)) return ERROR_SOLVER_FAILED;

@@ -624,7 +624,11 @@ private:
     {
       Initial_layout_options la = lo;
       if(space.is_restricted())
+      {
         la.max_untangling_rounds = (std::min)(lo.max_untangling_rounds, attempt == 0 ? 5 : 30);
+        // tangled everywhere after the stiffening (cheese.off: 277 faces): release at once
+        if(attempt == 0) la.max_flipped_to_untangle = (std::max)(std::size_t(20), problem->face_count() / 200);
+      }
       code = compute_initial_layout<TriangleMesh, Solver_traits>(*problem, y, la, &r.layout);
       if(code != ERROR_FLIPPED_FACES || !space.is_restricted()) break;
       const std::size_t features = r.iso_lines.feature_edges, constrained = r.iso_lines.constrained_edges;
@@ -636,7 +640,9 @@ private:
       std::size_t released = 0;
       if(attempt == 0)
         released = internal::release_features_near_flipped_faces(tm, *problem, problem->x(y), *iso_features, 2);
-      if(released == 0 || attempt > 0)
+      // flipped faces everywhere (cheese.off: 8632 of 8657 near them): all at once, the
+      // unrestricted layout is cheaper than one in a small subspace (less than 10% kept)
+      if(released == 0 || attempt > 0 || 10 * (constrained - (std::min)(released, constrained)) < constrained)
       {
         for(auto e : edges(tm)) if(get(*iso_features, e)) { put(*iso_features, e, false); ++released; }
         space.restrict_to(Linear_subspace());

@@ -56,6 +56,7 @@ public:
     Matrix ones = problem.pattern();
     for(Eigen::Index k = 0; k < ones.nonZeros(); ++k) ones.valuePtr()[k] = 1.;
     m_pattern = reduce(ones);
+    build_plan(problem.pattern());
   }
 
   /// returns `dim(z)`
@@ -109,9 +110,68 @@ public:
   }
 
 private:
+  // The plan of N^T H N for H in the problem's fixed pattern: each entry (i, j) of H's lower
+  // triangle adds H_ij N_ia N_jb to entry (a, b) of the result and, off the diagonal, the same
+  // to (b, a): the lower triangle gets it once, twice on its diagonal. Precomputed once, a reduction is then one pass over the plan, instead of a
+  // general sparse product per evaluation (cheese.off with 5417 iso-line edges: 0.7 s per
+  // Newton iteration, against 0.1 s unrestricted).
+  struct Plan_entry { Eigen::Index from, to; double c; };
+  void build_plan(const Matrix& H_pattern)
+  {
+    m_plan.clear();
+    m_plan_nonzeros = H_pattern.nonZeros();
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> N(m_subspace.N);
+    // a plan much larger than H (long rows of N: many crossing iso-lines through cones) costs
+    // more to build than the general products it saves: keep those
+    {
+      double size = 0.;
+      for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
+        for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
+          size += double(N.outerIndexPtr()[H_pattern.innerIndexPtr()[k] + 1] - N.outerIndexPtr()[H_pattern.innerIndexPtr()[k]]) *
+                  double(N.outerIndexPtr()[col + 1] - N.outerIndexPtr()[col]);
+      if(size > 4. * double(H_pattern.nonZeros()) + 1e5) return;
+    }
+    auto position = [&](int a, int b, Eigen::Index& at) {  // of (max, min) in m_pattern
+      const int r = (std::max)(a, b), c = (std::min)(a, b);
+      const int* begin = m_pattern.innerIndexPtr() + m_pattern.outerIndexPtr()[c];
+      const int* end = m_pattern.innerIndexPtr() + m_pattern.outerIndexPtr()[c + 1];
+      const int* pos = std::lower_bound(begin, end, r);
+      if(pos == end || *pos != r) return false;
+      at = Eigen::Index(pos - m_pattern.innerIndexPtr());
+      return true;
+    };
+    for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
+      for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
+      {
+        const Eigen::Index i = H_pattern.innerIndexPtr()[k], j = col;  // lower: i >= j
+        if(i < j) continue;
+        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(N, i); ia; ++ia)
+          for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator jb(N, j); jb; ++jb)
+          {
+            // H_ij N_ia N_jb at (a, b), and for i != j the transposed entry H_ji = H_ij at (b, a)
+            Eigen::Index at = 0;
+            const double c = ia.value() * jb.value();
+            const int a = int(ia.col()), b = int(jb.col());
+            // a diagonal entry of H gives R_ab = R_ba: the lower one once (visited as (a, b) and (b, a))
+            if(i == j && a < b) continue;
+            if(i != j && a == b) { if(position(a, b, at)) m_plan.push_back({k, at, 2. * c}); continue; }
+            if(position(a, b, at)) m_plan.push_back({k, at, c});
+          }
+      }
+  }
+
   // lower triangle of N^T H N, H given by its lower triangle, written into m_pattern's pattern
   Matrix reduce(const Matrix& H_lower) const
   {
+    if(!m_plan.empty() && H_lower.nonZeros() == m_plan_nonzeros && H_lower.isCompressed())
+    {
+      Matrix out = m_pattern;
+      double* v = out.valuePtr();
+      for(Eigen::Index k = 0; k < out.nonZeros(); ++k) v[k] = 0.;
+      const double* h = H_lower.valuePtr();
+      for(const Plan_entry& e : m_plan) v[e.to] += e.c * h[e.from];
+      return out;
+    }
     const Matrix H = H_lower.template selfadjointView<Eigen::Lower>();
     Matrix R = internal::lower_part(Matrix(m_Nt * H * m_subspace.N));
     if(m_pattern.nonZeros() == 0) return R;  // building the pattern
@@ -135,6 +195,8 @@ private:
   const Linear_subspace& m_subspace;
   Matrix m_Nt;
   Matrix m_pattern;
+  std::vector<Plan_entry> m_plan;
+  Eigen::Index m_plan_nonzeros = 0;
   Vector m_g;
   Matrix m_H, m_H_exact;
 };
