@@ -111,7 +111,7 @@ TEST(Initial_layout, demo_meshes_under_40k_faces)
 }
 
 // the meshes of the README's tables that are not in CGAL's demo data, and cheese.off (in the
-// demo data, but its layout alone takes over a minute)
+// demo data; its layout took over a minute before design note 28, 6 s now)
 TEST(Initial_layout, shared_meshes_under_40k_faces)
 {
   if(!have_shared()) GTEST_SKIP();
@@ -704,8 +704,11 @@ TEST(Parameterize, log_reports_the_phases_in_order)
   EXPECT_EQ(iterations_seen, r.newton.iterations);  // the per-iteration callback still runs
   for(const std::string& l : lines) std::printf("  %s\n", l.c_str());
   for(const std::string& l : lines) EXPECT_EQ(l.find('\n'), std::string::npos) << l;
-  const std::vector<std::string> phases = {"input check", "sharp edges and cross field", "matchings and cones", "cut graph",
-                                           "seamless space", "initial layout", "Newton", "distortion measures"};
+  std::vector<std::string> phases = {"input check", "sharp edges and cross field", "matchings and cones", "cut graph",
+                                     "seamless space", "initial layout", "Newton", "distortion measures"};
+  // elk's sharp edges are made iso-lines (the default): a phase of its own after the space
+  ASSERT_GT(r.iso_lines.constrained_edges, 0u);
+  phases.insert(phases.begin() + 5, "feature iso-lines");
   // each phase: a start line "phase ..." or "phase (...) ...", then its end line "phase: ... (t s)"
   std::size_t k = 0;
   auto starts_with = [](const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; };

@@ -34,6 +34,9 @@ endforeach()
 
 set(configure "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}" -B "${build}"
     "-DCMAKE_PREFIX_PATH=${prefix}" "-DSSP_EXPECTED_PREFIX=${prefix}" -DCMAKE_BUILD_TYPE=Release
+    # a test of the installed package's CMake files, not of speed: -O1 instead of CMake's -O3
+    # (its one CGAL translation unit took 146 s of the CI's 30 minutes at -O3)
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 if(SSP_GENERATOR)
   list(APPEND configure -G "${SSP_GENERATOR}")

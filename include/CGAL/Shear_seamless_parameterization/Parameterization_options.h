@@ -73,8 +73,11 @@ struct Parameterization_options
   /// (no newline) when each phase starts (`"cut graph ..."`) and when it ends, with what it
   /// found and its time (`"cut graph: 812 seam edges (0.021 s)"`). The phases, in order:
   /// `input check`, `sharp edges and cross field`, `matchings and cones`, `cut graph`,
-  /// `seamless space`, `initial layout` (with one line per Poisson solve, stiffening round and
-  /// untangling round, prefixed `"initial layout: "`, unless `layout.log` is set), `hinge
+  /// `seamless space`, `feature iso-lines` (with feature edges and `feature_iso_lines`),
+  /// `initial layout` (with one line per Poisson solve, stiffening round and
+  /// untangling round, prefixed `"initial layout: "`, unless `layout.log` is set, and a line
+  /// `"initial layout: N iso-line edges released, M kept; again"` before each new attempt
+  /// when feature iso-lines are released), `hinge
   /// terms` (smoothness only), `Newton` (not with `optimize == false`) and `distortion
   /// measures`. `compute_seamless_start()` and `optimize_and_measure()` log their phases too.
   std::function<void(const std::string&)> log;

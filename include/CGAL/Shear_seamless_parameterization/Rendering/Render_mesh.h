@@ -126,7 +126,7 @@ Render_mesh make_render_mesh(const TriangleMesh& tm, CornerUVMap corner_uv, Vert
 /// sets `r.feature_edge` from the edges of `tm` marked in `feature` (`r` made by
 /// `make_render_mesh()` from `tm`: its faces in the order of `faces(tm)`)
 /// \tparam EdgeBoolMap a `ReadablePropertyMap` from edges to `bool`
-/// \return the number of feature edges (interior ones counted once)
+/// \return the number of feature edges
 template <class TriangleMesh, class EdgeBoolMap>
 std::size_t set_feature_edges(Render_mesh& r, const TriangleMesh& tm, EdgeBoolMap feature)
 {
@@ -138,15 +138,10 @@ std::size_t set_feature_edges(Render_mesh& r, const TriangleMesh& tm, EdgeBoolMa
     const auto h0 = halfedge(f, tm);
     const std::array<decltype(h0), 3> hs{{h0, next(h0, tm), next(next(h0, tm), tm)}};
     for(int k = 0; k < 3; ++k)
-    {
-      const auto h = hs[std::size_t(k)];
-      if(!get(feature, edge(h, tm))) continue;
-      r.feature_edge[i][std::size_t(k)] = true;
-      // each edge once: from the face of its first halfedge, or its only face
-      if(h == halfedge(edge(h, tm), tm) || is_border(opposite(h, tm), tm)) ++count;
-    }
+      if(get(feature, edge(hs[std::size_t(k)], tm))) r.feature_edge[i][std::size_t(k)] = true;
     ++i;
   }
+  for(auto e : edges(tm)) if(get(feature, e)) ++count;
   return count;
 }
 
