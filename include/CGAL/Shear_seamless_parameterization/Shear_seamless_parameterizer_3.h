@@ -644,7 +644,6 @@ private:
       // unrestricted layout is cheaper than one in a small subspace (less than 10% kept)
       if(released == 0 || attempt > 0 || 10 * (constrained - (std::min)(released, constrained)) < constrained)
       {
-        for(auto e : edges(tm)) if(get(*iso_features, e)) { put(*iso_features, e, false); ++released; }
         space.restrict_to(Linear_subspace());
         r.iso_lines = Iso_line_report();
         r.iso_lines.feature_edges = features;

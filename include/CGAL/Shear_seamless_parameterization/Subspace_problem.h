@@ -112,9 +112,9 @@ public:
 private:
   // The plan of N^T H N for H in the problem's fixed pattern: each entry (i, j) of H's lower
   // triangle adds H_ij N_ia N_jb to entry (a, b) of the result and, off the diagonal, the same
-  // to (b, a): the lower triangle gets it once, twice on its diagonal. Precomputed once, a reduction is then one pass over the plan, instead of a
-  // general sparse product per evaluation (cheese.off with 5417 iso-line edges: 0.7 s per
-  // Newton iteration, against 0.1 s unrestricted).
+  // to (b, a): the lower triangle gets it once, twice on its diagonal. Precomputed once, a
+  // reduction is then one pass over the plan instead of a general sparse product per
+  // evaluation (fandisk, 698 iso-line edges: 87 -> 74 ms per Newton iteration).
   struct Plan_entry { Eigen::Index from, to; double c; };
   void build_plan(const Matrix& H_pattern)
   {
