@@ -25,6 +25,7 @@
 #include <iostream>
 #endif
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -50,6 +51,12 @@ struct Integer_grid_options
   int max_refinements = 5;
   /// the factor of `h` for each refinement
   double refinement_factor = 0.75;
+  /// when the map with the integers fixed flips triangles, the flipped faces' weight in the
+  /// Dirichlet energy is multiplied by `stiffening_factor` and the map solved again, at most
+  /// this many times, before a refinement (the round with the fewest flipped faces is kept)
+  int max_stiffening_rounds = 4;
+  /// the factor of a flipped face's weight in each stiffening round
+  double stiffening_factor = 8.;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationQuads
@@ -61,15 +68,16 @@ struct Integer_grid_report
   double quad_size = 0.;           ///< the `h` of the map written (the last one tried on failure)
   int attempts = 0;                ///< quantizations run (1 + refinements)
   std::size_t constraints = 0;     ///< distinct integer constraints (real rows: seam translations, cone points, boundary lines)
-  std::size_t rounded = 0;         ///< constraints rounded and fixed, in the greedy order
-  std::size_t implied = 0;         ///< constraints that came out integral from the fixed ones
+  std::size_t rounded = 0;         ///< integer unknowns rounded and fixed, in the greedy order
+  std::size_t implied = 0;         ///< constraints made integral by the rounded unknowns (all but the unsatisfiable ones)
   std::size_t unsatisfiable = 0;   ///< dependent constraints left non-integral by the fixed ones
-  std::size_t repairs = 0;         ///< fixed constraints rounded to their other neighbour so that a dependent one is integral
+  std::size_t repairs = 0;         ///< cones rounded to their other neighbour so as not to share a grid point with an adjacent cone
   std::size_t cones = 0;           ///< cone vertices (from the UV angle sums)
   std::size_t unaligned_boundary_edges = 0;  ///< boundary edges more than 20 degrees from a UV axis (not constrained)
   double max_rounding = 0.;        ///< the largest distance to its integer of a constraint when it was fixed
   double mean_displacement = 0.;   ///< mean distance (grid units) between the wedges of the map written and of the scaled input
   std::size_t flipped_faces = 0;   ///< faces with non-positive UV orientation in the last quantization
+  int stiffening_rounds = 0;       ///< stiffening rounds of the last quantization (see `Integer_grid_options::max_stiffening_rounds`)
   double seconds = 0.;             ///< run time
 };
 
@@ -166,40 +174,47 @@ public:
     }
     Eigen::SparseMatrix<double> A(int(2 * n), int(N));
     A.setFromTriplets(at.begin(), at.end());
-    // cotangent Laplacian on the wedges (u and v), plus a tiny identity
-    std::vector<Eigen::Triplet<double>> lt;
-    double diag = 0.;
-    for(auto f : faces(tm))
-    {
-      const auto h0 = halfedge(f, tm);
-      const halfedge_descriptor hs[3] = {h0, next(h0, tm), next(next(h0, tm), tm)};
-      for(int i = 0; i < 3; ++i)
+    // cotangent Laplacian on the wedges (u and v), each face's weighted, plus a tiny identity
+    std::vector<double> face_weight(num_faces(tm), 1.);
+    auto laplacian = [&]() {
+      std::vector<Eigen::Triplet<double>> lt;
+      double diag = 0.;
+      std::size_t fi = 0;
+      for(auto f : faces(tm))
       {
-        const auto p = get(CGAL::vertex_point, tm, target(hs[i], tm));
-        const auto a = get(CGAL::vertex_point, tm, target(hs[(i + 1) % 3], tm));
-        const auto b = get(CGAL::vertex_point, tm, target(hs[(i + 2) % 3], tm));
-        const double ux = double(a.x() - p.x()), uy = double(a.y() - p.y()), uz = double(a.z() - p.z());
-        const double vx = double(b.x() - p.x()), vy = double(b.y() - p.y()), vz = double(b.z() - p.z());
-        const double dot = ux * vx + uy * vy + uz * vz;
-        const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-        const double cr = std::sqrt(cx * cx + cy * cy + cz * cz);
-        const double wgt = cr > 0 ? 0.5 * dot / cr : 0.;
-        const std::size_t wa = space.wedge(hs[(i + 1) % 3]), wb = space.wedge(hs[(i + 2) % 3]);
-        for(int c = 0; c < 2; ++c)
+        const double fw = face_weight[fi++];
+        const auto h0 = halfedge(f, tm);
+        const halfedge_descriptor hs[3] = {h0, next(h0, tm), next(next(h0, tm), tm)};
+        for(int i = 0; i < 3; ++i)
         {
-          const int ia = int(2 * wa + c), ib = int(2 * wb + c);
-          lt.emplace_back(ia, ia, wgt);
-          lt.emplace_back(ib, ib, wgt);
-          lt.emplace_back(ia, ib, -wgt);
-          lt.emplace_back(ib, ia, -wgt);
+          const auto p = get(CGAL::vertex_point, tm, target(hs[i], tm));
+          const auto a = get(CGAL::vertex_point, tm, target(hs[(i + 1) % 3], tm));
+          const auto b = get(CGAL::vertex_point, tm, target(hs[(i + 2) % 3], tm));
+          const double ux = double(a.x() - p.x()), uy = double(a.y() - p.y()), uz = double(a.z() - p.z());
+          const double vx = double(b.x() - p.x()), vy = double(b.y() - p.y()), vz = double(b.z() - p.z());
+          const double dot = ux * vx + uy * vy + uz * vz;
+          const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+          const double cr = std::sqrt(cx * cx + cy * cy + cz * cz);
+          const double wgt = cr > 0 ? 0.5 * fw * dot / cr : 0.;
+          const std::size_t wa = space.wedge(hs[(i + 1) % 3]), wb = space.wedge(hs[(i + 2) % 3]);
+          for(int c = 0; c < 2; ++c)
+          {
+            const int ia = int(2 * wa + c), ib = int(2 * wb + c);
+            lt.emplace_back(ia, ia, wgt);
+            lt.emplace_back(ib, ib, wgt);
+            lt.emplace_back(ia, ib, -wgt);
+            lt.emplace_back(ib, ia, -wgt);
+          }
+          diag += 2 * std::abs(wgt);
         }
-        diag += 2 * std::abs(wgt);
       }
-    }
-    const double eps = 1e-5 * diag / double(2 * n);  // the gauge: a weak pull to the input
-    for(std::size_t i = 0; i < 2 * n; ++i) lt.emplace_back(int(i), int(i), eps);
-    Eigen::SparseMatrix<double> L(int(2 * n), int(2 * n));
-    L.setFromTriplets(lt.begin(), lt.end());
+      const double eps = 1e-5 * diag / double(2 * n);  // the gauge: a weak pull to the input
+      for(std::size_t i = 0; i < 2 * n; ++i) lt.emplace_back(int(i), int(i), eps);
+      Eigen::SparseMatrix<double> L(int(2 * n), int(2 * n));
+      L.setFromTriplets(lt.begin(), lt.end());
+      return L;
+    };
+    Eigen::SparseMatrix<double> L = laplacian();
     Eigen::VectorXd xs(2 * n);
     for(std::size_t w = 0; w < n; ++w)
     {
@@ -219,6 +234,8 @@ public:
     // the constraints, as real rows over z
     std::vector<Row> rows;
     std::vector<int> phase;  // 0 cone points, 1 boundary lines, 2 seam translations
+    std::vector<std::pair<Row, Row>> cone_points;  // (u, v) of one wedge per cone
+    std::vector<vertex_descriptor> cone_vertex;    // its vertex
     int current_phase = 2;
     std::map<std::vector<std::pair<std::size_t, long long>>, std::size_t> unique;
     auto push = [&](Row row) {
@@ -270,11 +287,14 @@ public:
       const long index = std::lround((full - vs.second) / (M_PI / 2));
       if(index == 0) continue;
       ++r.cones;
+      bool first = true;
       for(auto hh : CGAL::halfedges_around_target(halfedge(vs.first, tm), tm))
       {
         if(is_border(hh, tm)) continue;
         Row re, im;
         add_wedge(re, im, space.wedge(hh), C(1, 0));
+        if(first) { cone_points.emplace_back(re, im); cone_vertex.push_back(vs.first); }
+        first = false;
         push(re);
         push(im);
       }
@@ -300,169 +320,357 @@ public:
       }
     r.constraints = rows.size();
 
-    // greedy rounding through the Schur complement
     const std::size_t nr = rows.size();
-    std::vector<char> state(nr, 0);  // 0 open, 1 fixed, 2 implied, 3 unsatisfiable
-    std::vector<std::size_t> fixed;
-    std::vector<double> g_at_fix;  // each fixed row's value when it was rounded
-    Eigen::MatrixXd W(Eigen::Index(N), 0);   // H^-1 r_f of the fixed rows
-    Eigen::MatrixXd Q(Eigen::Index(N), 0);   // orthonormal basis of the fixed rows (dependence test)
-    Eigen::MatrixXd S(0, 0);
-    Eigen::VectorXd b(0), rz(0);  // targets and R_F z*
-    Eigen::VectorXd z = zstar;
-    auto value = [&](std::size_t i, const Eigen::VectorXd& v) {
-      double sum = 0;
-      for(const auto& e : rows[i]) sum += e.second * v[Eigen::Index(e.first)];
-      return sum;
-    };
-    auto solve_fixed = [&]() {
-      // z = z* + W S^-1 (b - R_F z*), with two rounds of iterative refinement on R_F z = b
-      const auto ldlt = S.ldlt();
-      z = zstar + W * ldlt.solve(b - rz);
-      for(int round = 0; round < 2; ++round)
-      {
-        Eigen::VectorXd res(b.size());
-        for(Eigen::Index c = 0; c < b.size(); ++c) res[c] = b[c] - value(fixed[std::size_t(c)], z);
-        z += W * ldlt.solve(res);
-      }
-    };
-    for(;;)
+    // Integer unknowns. The constraints' coefficients over z are not all integers: a cone's
+    // position is (1 - i^k)^-1 times a sum of translations (its cycle constraint, eliminated on
+    // the wedge), e.g. (1 + i) / 2 t at a cone of index 1 at the end of an arc. Rounding the
+    // constraints one by one then runs into parities (a cone row as a half-integer combination
+    // of others: the repairs of a rounding to the other neighbour cycled for minutes on
+    // elephant.off). Instead change variables: per cone, one unknown of its position's
+    // expression whose coefficient inverts to a Gaussian integer (and makes the others so) is
+    // replaced by the position itself. Then every constraint has integer coefficients over the
+    // new unknowns, the unknowns that occur in constraints are independent, and making them
+    // integers (greedily) makes every constraint integral, with nothing to test or repair.
+    typedef std::map<std::size_t, double> Sparse_row;
+    std::vector<Sparse_row> cur(nr);
+    std::vector<std::vector<std::size_t>> col_rows(N);
+    for(std::size_t i = 0; i < nr; ++i)
+      for(const auto& e : rows[i]) { cur[i][e.first] += e.second; col_rows[e.first].push_back(i); }
+    auto integral = [](double v) { return std::abs(v - std::round(v)) <= 1e-9 * (std::max)(1., std::abs(v)); };
+    std::vector<Row> functional(N);   // the functional of z that column j of z' is (empty: z_j)
+    std::vector<char> substituted(N, 0);
+    std::map<vertex_descriptor, std::size_t> cone_column;  // a substituted cone's first column (u; v is next)
+    for(std::size_t ci = 0; ci < cone_points.size(); ++ci)
     {
-      // cone points first, then boundary lines, then the translations (most of which the
-      // cones then imply: t = w2 - i^k w1 at a cone's wedges); closest to an integer first
-      long best = -1;
-      double best_d = 2.;
-      int best_phase = 3;
-      for(std::size_t i = 0; i < nr; ++i)
+      const auto& cp = cone_points[ci];
+      // the cone's (u, v) in the current unknowns: its (deduplicated) rows of cur
+      std::vector<std::pair<std::size_t, long long>> kre, kim;
       {
-        if(state[i] != 0 || phase[i] > best_phase) continue;
-        const double g = value(i, z), d = std::abs(g - std::round(g));
-        if(phase[i] < best_phase || d < best_d) { best_d = d; best = long(i); best_phase = phase[i]; }
+        std::map<std::size_t, double> mre, mim;
+        for(const auto& e : cp.first) mre[e.first] += e.second;
+        for(const auto& e : cp.second) mim[e.first] += e.second;
+        for(const auto& e : mre) if(std::abs(e.second) > 1e-12) kre.emplace_back(e.first, std::llround(e.second * 1e9));
+        for(const auto& e : mim) if(std::abs(e.second) > 1e-12) kim.emplace_back(e.first, std::llround(e.second * 1e9));
       }
-      if(best < 0) break;
-      const std::size_t i = std::size_t(best);
-      const double g = value(i, z);
-      Eigen::VectorXd ri = Eigen::VectorXd::Zero(Eigen::Index(N));
-      for(const auto& e : rows[i]) ri[Eigen::Index(e.first)] = e.second;
-      // dependence on the fixed rows: Euclidean, by Gram-Schmidt (twice), not through the
-      // (ill-conditioned) Schur pivot
-      Eigen::VectorXd perp = ri;
-      if(Q.cols() > 0)
-        for(int round = 0; round < 2; ++round) perp -= Q * (Q.transpose() * perp);
-      if(!(perp.norm() > 1e-7 * ri.norm()))
+      const auto ire = unique.find(kre), iim = unique.find(kim);
+      if(ire == unique.end() || iim == unique.end()) continue;
+      const Sparse_row& re = cur[ire->second];
+      const Sparse_row& im = cur[iim->second];
+      bool all_integral = true;
+      for(const auto& e : re) all_integral = all_integral && integral(e.second);
+      for(const auto& e : im) all_integral = all_integral && integral(e.second);
+      if(all_integral) continue;
+      // a complex unknown j (columns 2j, 2j+1) whose 2x2 block B makes B^-1 (re; im) integral
+      long pick = -1;
+      Eigen::Matrix2d Binv;
+      for(const auto& e : re)
       {
-        if(best_d < 1e-5)
+        const std::size_t j = e.first / 2;
+        if(substituted[2 * j] || j == m) continue;
+        Eigen::Matrix2d B;
+        auto at = [](const Sparse_row& row, std::size_t c) { const auto it = row.find(c); return it == row.end() ? 0. : it->second; };
+        B << at(re, 2 * j), at(re, 2 * j + 1), at(im, 2 * j), at(im, 2 * j + 1);
+        if(!(std::abs(B.determinant()) > 1e-9)) continue;
+        const Eigen::Matrix2d Bi = B.inverse();
+        bool ok = true;
+        std::set<std::size_t> cols;
+        for(const auto& f : re) cols.insert(f.first);
+        for(const auto& f : im) cols.insert(f.first);
+        for(std::size_t c : cols)
         {
-          state[i] = 2;
-          ++r.implied;
-          continue;
+          const Eigen::Vector2d w = Bi * Eigen::Vector2d(at(re, c), at(im, c));
+          ok = ok && integral(w[0]) && integral(w[1]);
         }
-        // a dependent row left non-integral: it is a combination of fixed rows with
-        // fractional coefficients (e.g. a cone point at half a translation); round one of
-        // those rows to its other neighbour integer so that the combination is integral
-        // (the one whose value was closest to half-way), and look at the open rows again
-        bool repaired = false;
-        if(r.repairs < 4 * nr + 16)
+        if(ok) { pick = long(j); Binv = Bi; break; }
+      }
+      if(pick < 0) continue;
+      const std::size_t p = 2 * std::size_t(pick), q = p + 1;
+      // (y_p, y_q) = B^-1 ((c_u, c_v) - rest): substitute into every row that has p or q
+      const Sparse_row cre = re, cim = im;
+      std::set<std::size_t> touched_rows(col_rows[p].begin(), col_rows[p].end());
+      touched_rows.insert(col_rows[q].begin(), col_rows[q].end());
+      for(std::size_t i : touched_rows)
+      {
+        Sparse_row& row = cur[i];
+        const auto ip = row.find(p), iq = row.find(q);
+        const double rp = ip == row.end() ? 0. : ip->second, rq = iq == row.end() ? 0. : iq->second;
+        if(rp == 0. && rq == 0.) continue;
+        const Eigen::RowVector2d w = Eigen::RowVector2d(rp, rq) * Binv;
+        if(ip != row.end()) row.erase(ip);
+        if(row.count(q)) row.erase(q);
+        for(const auto& e : cre) if(e.first != p && e.first != q) { row[e.first] -= w[0] * e.second; col_rows[e.first].push_back(i); }
+        for(const auto& e : cim) if(e.first != p && e.first != q) { row[e.first] -= w[1] * e.second; col_rows[e.first].push_back(i); }
+        row[p] += w[0];
+        row[q] += w[1];
+        for(auto it = row.begin(); it != row.end();) it = std::abs(it->second) <= 1e-12 ? row.erase(it) : std::next(it);
+      }
+      substituted[p] = substituted[q] = 1;
+      cone_column[cone_vertex[ci]] = p;
+      functional[p] = cp.first;
+      functional[q] = cp.second;
+    }
+    // the integer unknowns: the columns of z' that occur in a constraint
+    std::vector<std::size_t> columns;
+    std::vector<int> column_phase(N, 3);
+    for(std::size_t i = 0; i < nr; ++i)
+      for(const auto& e : cur[i]) column_phase[e.first] = (std::min)(column_phase[e.first], phase[i]);
+    for(std::size_t j = 0; j < N; ++j) if(column_phase[j] < 3) columns.push_back(j);
+    const std::size_t nf = columns.size();
+    Eigen::SparseMatrix<double> F(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(N));
+    {
+      std::vector<Eigen::Triplet<double>> ft;
+      for(std::size_t a = 0; a < nf; ++a)
+      {
+        const std::size_t j = columns[a];
+        if(functional[j].empty()) ft.emplace_back(int(a), int(j), 1.);
+        else for(const auto& e : functional[j]) ft.emplace_back(int(a), int(e.first), e.second);
+      }
+      F.setFromTriplets(ft.begin(), ft.end());
+    }
+    // Greedy rounding on the problem reduced to the unknowns' values g = F z: with some fixed,
+    // the closest map is z* + H^-1 F_F^T S_FF^-1 (b_F - g*_F), S = F H^-1 F^T (nf x nf, dense,
+    // nf sparse solves), and the open values follow by conditioning on S: fixing one is a
+    // rank-1 update of S and g, O(nf^2), no solve over all N unknowns per step.
+    const Eigen::SparseMatrix<double> Ft = F.transpose();
+    Eigen::MatrixXd S(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(nf));
+    for(Eigen::Index c0 = 0; c0 < Eigen::Index(nf); c0 += 64)
+    {
+      const Eigen::Index cols = (std::min)(Eigen::Index(64), Eigen::Index(nf) - c0);
+      const Eigen::MatrixXd B = Eigen::MatrixXd(Ft.middleCols(c0, cols));
+      const Eigen::MatrixXd X = solver.solve(B);
+      S.middleCols(c0, cols) = F * X;
+    }
+    const Eigen::VectorXd g0 = F * zstar;
+    Eigen::VectorXd g = g0;
+    // Cones on adjacent vertices (a +1/-1 pair, common in smooth fields) are often rounded to
+    // one grid point: their edge collapses, which no stiffening undoes. Then the cone fixed
+    // later is rounded to its other neighbour in the coordinate that was the closer call, and
+    // the rounding redone (at most 4 passes).
+    std::map<std::size_t, int> forced;  // column -> +1/-1: round up/down instead of to the nearest
+    std::vector<double> column_g(N, 0.);
+    std::vector<long> fix_order(N, -1);
+    double worst = 0.;
+    for(int pass = 0;; ++pass)
+    {
+      r.rounded = 0;
+      r.max_rounding = 0.;
+      std::fill(face_weight.begin(), face_weight.end(), 1.);
+      g = g0;
+      std::vector<char> state(nf, 0);  // 0 open, 1 fixed
+      std::vector<std::size_t> fixed;
+      std::vector<double> b;
+      std::vector<std::size_t> act(nf);  // the rows and columns of Cc, the conditional covariance
+      std::vector<long> pos(nf);
+      for(std::size_t a = 0; a < nf; ++a) { act[a] = a; pos[a] = long(a); }
+      Eigen::MatrixXd Cc = S;
+      std::size_t live = nf;
+      for(;;)
+      {
+        // cone points first, then boundary lines, then the translations; closest to an integer first
+        long best = -1;
+        double best_d = 2.;
+        int best_phase = 3;
+        for(std::size_t a : act)
         {
-          const Eigen::Index k = Eigen::Index(fixed.size());
-          Eigen::MatrixXd GF = Eigen::MatrixXd::Zero(k, Eigen::Index(N));
-          for(Eigen::Index c = 0; c < k; ++c)
-            for(const auto& e : rows[fixed[std::size_t(c)]]) GF(c, Eigen::Index(e.first)) = e.second;
-          const Eigen::VectorXd alpha = (GF * GF.transpose()).ldlt().solve(GF * ri);
-          const double current = alpha.dot(b);
-          long best_f = -1;
-          int best_delta = 0;
-          double best_cost = 1e300;
-          for(Eigen::Index c = 0; c < k; ++c)
+          if(state[a] != 0 || column_phase[columns[a]] > best_phase) continue;
+          const double ga = g[Eigen::Index(a)], d = std::abs(ga - std::round(ga));
+          if(column_phase[columns[a]] < best_phase || d < best_d) { best_d = d; best = long(a); best_phase = column_phase[columns[a]]; }
+        }
+        if(best < 0) break;
+        const std::size_t a = std::size_t(best);
+        const double ga = g[Eigen::Index(a)];
+        const auto fo = forced.find(columns[a]);
+        const double target = std::round(ga) + (fo == forced.end() ? 0 : fo->second);
+        column_g[columns[a]] = ga;
+        fix_order[columns[a]] = long(fixed.size());
+        const Eigen::Index pa = Eigen::Index(pos[a]);
+        const double caa = Cc(pa, pa);
+        state[a] = 1;
+        --live;
+        fixed.push_back(a);
+        b.push_back(target);
+        ++r.rounded;
+        r.max_rounding = (std::max)(r.max_rounding, best_d);
+        if(caa > 1e-13 * S(Eigen::Index(a), Eigen::Index(a)))
+        {
+          const Eigen::VectorXd c = Cc.col(pa);
+          for(std::size_t k = 0; k < act.size(); ++k) g[Eigen::Index(act[k])] += c[Eigen::Index(k)] * (target - ga) / caa;
+          Cc.noalias() -= c * (c.transpose() / caa);
+        }
+        if(live * 4 < act.size() * 3)
+        {
+          std::vector<std::size_t> keep;
+          for(std::size_t k : act) if(state[k] == 0) keep.push_back(k);
+          Eigen::MatrixXd D(Eigen::Index(keep.size()), Eigen::Index(keep.size()));
+          for(std::size_t k = 0; k < keep.size(); ++k)
+            for(std::size_t k2 = 0; k2 < keep.size(); ++k2) D(Eigen::Index(k2), Eigen::Index(k)) = Cc(pos[keep[k2]], pos[keep[k]]);
+          Cc.swap(D);
+          for(std::size_t k : act) pos[k] = -1;
+          act.swap(keep);
+          for(std::size_t k = 0; k < act.size(); ++k) pos[act[k]] = long(k);
+          live = act.size();
+        }
+      }
+      // the map for the fixed integers: z = z* + H^-1 F_F^T S_FF^-1 (b - F_F z*), twice more on
+      // the residual (S_FF computed anew: after a stiffening H has changed)
+      const Eigen::Index kf = Eigen::Index(fixed.size());
+      Eigen::SparseMatrix<double> FF(kf, Eigen::Index(N));
+      {
+        std::vector<Eigen::Triplet<double>> ft;
+        for(Eigen::Index c = 0; c < kf; ++c)
+          for(Eigen::SparseMatrix<double>::InnerIterator it(Ft, Eigen::Index(fixed[std::size_t(c)])); it; ++it)
+            ft.emplace_back(int(c), int(it.row()), it.value());
+        FF.setFromTriplets(ft.begin(), ft.end());
+      }
+      const Eigen::SparseMatrix<double> FFt = FF.transpose();
+      const Eigen::Map<const Eigen::VectorXd> bF(b.data(), kf);
+      auto solve_with_integers = [&](const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& sol, const Eigen::VectorXd& zs) {
+        Eigen::VectorXd zz = zs;
+        if(kf == 0) return zz;
+        Eigen::MatrixXd SFF(kf, kf);
+        for(Eigen::Index c0 = 0; c0 < kf; c0 += 64)
+        {
+          const Eigen::Index cols = (std::min)(Eigen::Index(64), kf - c0);
+          const Eigen::MatrixXd X = sol.solve(Eigen::MatrixXd(FFt.middleCols(c0, cols)));
+          SFF.middleCols(c0, cols) = FF * X;
+        }
+        const Eigen::LDLT<Eigen::MatrixXd> ldlt(SFF);
+        for(int round = 0; round < 3; ++round)
+        {
+          const Eigen::VectorXd lambda = ldlt.solve(bF - FF * zz);
+          zz += sol.solve(Eigen::VectorXd(FFt * lambda));
+        }
+        return zz;
+      };
+      Eigen::VectorXd z = solve_with_integers(solver, zstar);
+      auto value = [&](std::size_t i, const Eigen::VectorXd& v) {
+        double sum = 0;
+        for(const auto& e : rows[i]) sum += e.second * v[Eigen::Index(e.first)];
+        return sum;
+      };
+      // Stiffening: while the map with the integers fixed flips triangles, weigh the flipped
+      // faces' Dirichlet term up and solve again (the integers stay), as the initial layout's
+      // stiffening does; it can also move the folds elsewhere: the round with the fewest
+      // flipped faces is kept
+      bool retry = false;  // cones were moved: round again
+      Eigen::VectorXd best_z;
+      std::size_t best_flipped = std::size_t(-1);
+      int best_round = 0;
+      bool restored = false;
+      for(int stiffening = 0;; ++stiffening)
+      {
+        r.unsatisfiable = 0;
+        worst = 0.;
+        // the result and its checks
+        const Eigen::VectorXd xz = A * z;
+        x.assign(n, C(0, 0));
+        double disp = 0.;
+        for(std::size_t w = 0; w < n; ++w)
+        {
+          x[w] = C(xz[Eigen::Index(2 * w)], xz[Eigen::Index(2 * w + 1)]);
+          disp += std::abs(x[w] - C(xs[Eigen::Index(2 * w)], xs[Eigen::Index(2 * w + 1)]));
+        }
+        r.mean_displacement = n > 0 ? disp / double(n) : 0.;
+        // snap to integers as extract_quads() does (within 1e-9 max(1, max |uv|)), so that the
+        // orientation test below sees the map the extraction will see: a triangle squeezed onto an
+        // iso-line by the rounding is degenerate there, and counts as flipped here
+        double extent = 1.;
+        for(const C& c : x) extent = (std::max)(extent, (std::max)(std::abs(c.real()), std::abs(c.imag())));
+        auto snap = [&](double v) {
+          const double rv = std::round(v);
+          return std::abs(v - rv) <= 1e-9 * extent ? rv : v;
+        };
+        for(C& c : x) c = C(snap(c.real()), snap(c.imag()));
+        // every constraint is integral when its coefficients over the integer unknowns are; one
+        // left with a fractional coefficient (a cone no substitution made integral) may not be
+        for(std::size_t i = 0; i < nr; ++i)
+        {
+          const double gi = value(i, z), d = std::abs(gi - std::round(gi));
+          bool integer_coefficients = true;
+          for(const auto& e : cur[i]) integer_coefficients = integer_coefficients && integral(e.second);
+          if(d > 1e-6 && !integer_coefficients) ++r.unsatisfiable;
+          else worst = (std::max)(worst, d);
+        }
+        r.implied = nr - r.unsatisfiable;
+        typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+        std::vector<std::size_t> flipped;
+        std::size_t fi = 0;
+        for(auto f : faces(tm))
+        {
+          const auto h0 = halfedge(f, tm);
+          const C a = x[space.wedge(h0)], bb = x[space.wedge(next(h0, tm))], c = x[space.wedge(next(next(h0, tm), tm))];
+          if(CGAL::orientation(Epick::Point_2(a.real(), a.imag()), Epick::Point_2(bb.real(), bb.imag()),
+                               Epick::Point_2(c.real(), c.imag())) != CGAL::LEFT_TURN)
           {
-            if(std::abs(alpha[c] - std::round(alpha[c])) < 0.05) continue;
-            for(int delta : {1, -1, 2, -2, 3, -3})
+            flipped.push_back(fi);
+  #ifdef CGAL_SSP_QUAD_DEBUG
+            if(stiffening == 0)
             {
-              const double sum = current + alpha[c] * delta;
-              if(std::abs(sum - std::round(sum)) > 1e-6) continue;
-              const double cost = std::abs(g_at_fix[std::size_t(c)] - (b[c] + delta));
-              if(cost < best_cost) { best_cost = cost; best_f = long(c); best_delta = delta; }
+              std::cerr << "  flipped face " << fi << ":";
+              for(auto hh : {h0, next(h0, tm), next(next(h0, tm), tm)})
+                std::cerr << " " << x[space.wedge(hh)] << (angle_sum.count(target(hh, tm)) && std::abs(angle_sum[target(hh, tm)] - 2 * M_PI) > 0.5 ? " (cone)" : "");
+              std::cerr << "\n";
+            }
+  #endif
+          }
+          ++fi;
+        }
+        r.flipped_faces = flipped.size();
+#ifdef CGAL_SSP_QUAD_DEBUG
+        std::cerr << "h " << h << " stiffening " << stiffening << ": " << flipped.size() << " flipped, worst " << worst << "\n";
+#endif
+        if(restored) break;
+        if(stiffening == 0 && r.flipped_faces > 0 && r.unsatisfiable == 0 && pass < 4)
+        {
+          // the cones on one grid point first: they are fixed, no stiffening separates them;
+          // stiffen once no cone is moved any more (the collapsed edges between cones)
+          std::size_t added = 0;
+          for(auto f : faces(tm))
+          {
+            const auto h0 = halfedge(f, tm);
+            for(auto hh : {h0, next(h0, tm), next(next(h0, tm), tm)})
+            {
+              const auto va = source(hh, tm), vb = target(hh, tm);
+              if(x[space.wedge(prev(hh, tm))] != x[space.wedge(hh)]) continue;
+              const auto ia = cone_column.find(va), ib = cone_column.find(vb);
+              if(ia == cone_column.end() || ib == cone_column.end()) continue;
+              // the later one of the two cones, its closer call
+              auto later = [&](std::size_t col) { return (std::max)(fix_order[col], fix_order[col + 1]); };
+              const std::size_t col = later(ia->second) > later(ib->second) ? ia->second : ib->second;
+              const std::size_t pick = std::abs(column_g[col] - std::round(column_g[col])) >
+                                       std::abs(column_g[col + 1] - std::round(column_g[col + 1])) ? col : col + 1;
+              if(forced.count(pick) || forced.count(pick ^ 1)) continue;
+              forced[pick] = column_g[pick] >= std::round(column_g[pick]) ? 1 : -1;
+              ++added;
             }
           }
-          if(best_f >= 0)
-          {
-            b[best_f] += best_delta;
-            ++r.repairs;
-            solve_fixed();
-            for(std::size_t j = 0; j < nr; ++j)
-              if(state[j] == 2) { state[j] = 0; --r.implied; }
-            repaired = true;
-          }
+          if(added > 0) { retry = true; break; }
         }
-        if(!repaired)
+        if(r.flipped_faces < best_flipped) { best_flipped = r.flipped_faces; best_z = z; best_round = stiffening; }
+        r.stiffening_rounds = best_round;
+        if(r.flipped_faces == 0 || r.unsatisfiable > 0 || stiffening >= options.max_stiffening_rounds)
         {
-          state[i] = 3;
-          ++r.unsatisfiable;
-#ifdef CGAL_SSP_QUAD_DEBUG
-          std::cerr << "unsatisfiable row " << i << " phase " << phase[i] << " value " << g << "\n";
-#endif
+          if(r.flipped_faces <= best_flipped) break;
+          z = best_z;  // check the best round again, and stop
+          restored = true;
+          continue;
         }
-        continue;
+        for(std::size_t f : flipped) face_weight[f] *= options.stiffening_factor;
+        L = laplacian();
+        const Eigen::SparseMatrix<double> Hs = At * L * A;
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> stiff(Hs);
+        if(stiff.info() != Eigen::Success) break;
+        z = solve_with_integers(stiff, stiff.solve(At * (L * xs)));
       }
-      const Eigen::VectorXd wi = solver.solve(ri);
-      const Eigen::Index k = W.cols();
-      state[i] = 1;
-      ++r.rounded;
-      r.max_rounding = (std::max)(r.max_rounding, best_d);
-      Q.conservativeResize(Eigen::NoChange, k + 1);
-      Q.col(k) = perp / perp.norm();
-      W.conservativeResize(Eigen::NoChange, k + 1);
-      W.col(k) = wi;
-      S.conservativeResize(k + 1, k + 1);
-      for(Eigen::Index c = 0; c < k; ++c) S(k, c) = S(c, k) = value(i, W.col(c));
-      S(k, k) = ri.dot(wi);
-      b.conservativeResize(k + 1);
-      b[k] = std::round(g);
-      rz.conservativeResize(k + 1);
-      rz[k] = value(i, zstar);
-      fixed.push_back(i);
-      g_at_fix.push_back(g);
-      solve_fixed();
+#ifdef CGAL_SSP_QUAD_DEBUG
+      std::cerr << "h " << h << " pass " << pass << ": " << r.flipped_faces << " flipped, " << (retry ? "cones moved" : "no cone moved") << "\n";
+#endif
+      if(!retry) break;
     }
-    // the result and its checks
-    const Eigen::VectorXd xz = A * z;
-    x.assign(n, C(0, 0));
-    double disp = 0.;
-    for(std::size_t w = 0; w < n; ++w)
-    {
-      x[w] = C(xz[Eigen::Index(2 * w)], xz[Eigen::Index(2 * w + 1)]);
-      disp += std::abs(x[w] - C(xs[Eigen::Index(2 * w)], xs[Eigen::Index(2 * w + 1)]));
-    }
-    r.mean_displacement = n > 0 ? disp / double(n) : 0.;
-    // snap to integers as extract_quads() does (within 1e-9 max(1, max |uv|)), so that the
-    // orientation test below sees the map the extraction will see: a triangle squeezed onto an
-    // iso-line by the rounding is degenerate there, and counts as flipped here
-    double extent = 1.;
-    for(const C& c : x) extent = (std::max)(extent, (std::max)(std::abs(c.real()), std::abs(c.imag())));
-    auto snap = [&](double v) {
-      const double rv = std::round(v);
-      return std::abs(v - rv) <= 1e-9 * extent ? rv : v;
-    };
-    for(C& c : x) c = C(snap(c.real()), snap(c.imag()));
-    double worst = 0.;
-    for(std::size_t i = 0; i < nr; ++i)
-      if(state[i] == 1 || state[i] == 2)
-      {
-        const double g = value(i, z);
-        worst = (std::max)(worst, std::abs(g - std::round(g)));
-      }
-    typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-    for(auto f : faces(tm))
-    {
-      const auto h0 = halfedge(f, tm);
-      const C a = x[space.wedge(h0)], bb = x[space.wedge(next(h0, tm))], c = x[space.wedge(next(next(h0, tm), tm))];
-      if(CGAL::orientation(Epick::Point_2(a.real(), a.imag()), Epick::Point_2(bb.real(), bb.imag()),
-                           Epick::Point_2(c.real(), c.imag())) != CGAL::LEFT_TURN)
-        ++r.flipped_faces;
-    }
+    r.repairs = forced.size();
     std::ostringstream s;
     if(r.unsatisfiable > 0)
-      s << r.unsatisfiable << " integer constraints could not be met (dependent on rounded ones with a non-integer value)";
+      s << r.unsatisfiable << " integer constraints could not be met (fractional coefficients over the integer unknowns)";
     else if(worst > 1e-6)
       s << "the rounded constraints hold only to " << worst << " (ill-conditioned system)";
     else if(r.flipped_faces > 0)
@@ -481,15 +689,20 @@ public:
 /// constraints - every seam translation `t = uv(p2) - i^k uv(p1)` (complex-linear in the free
 /// unknowns of `space`, see `Seamless_space::terms()`), every cone point (cones are found from
 /// the UV angle sums) and, optionally, the constant coordinate of every boundary edge - are
-/// rounded greedily, the one closest to an integer first, each time re-solving for the map
-/// closest to the scaled input (Dirichlet energy of the difference, a Poisson problem; one
-/// Cholesky factorization, the constraints added through its Schur complement), after
-/// mixed-integer quadrangulation \cgalCite{bommes2009mixed}. A global translation is free.
-/// Constraints implied by the rounded ones are recognized (a vanishing Schur pivot). The
-/// rounded map is checked for flipped triangles (exact orientation, after the snapping of
-/// `extract_quads()`); if it flips or a constraint could not be made integral, the
-/// quantization is redone with a finer grid (`Integer_grid_options::refinement_factor`), and
-/// if it still fails the report says so and `out` is not written.
+/// made integral. First a change of variables makes them integer combinations of independent
+/// unknowns (a cone's position, a fraction of translations in `space`'s unknowns, replaces
+/// one of them); those unknowns are rounded greedily, cones first, the one closest to an
+/// integer first, each time re-solving for the map closest to the scaled input (Dirichlet
+/// energy of the difference; one Cholesky factorization, the problem reduced to the
+/// unknowns' values and conditioned on each rounding, a rank-1 update), after mixed-integer
+/// quadrangulation \cgalCite{bommes2009mixed}. A global translation is free. Two cones on
+/// adjacent vertices rounded to one grid point are separated (the later one rounded to its
+/// other neighbour); a map that flips triangles is stiffened (the flipped faces' weight
+/// raised, `Integer_grid_options::max_stiffening_rounds`). The rounded map is checked for
+/// flipped triangles (exact orientation, after the snapping of `extract_quads()`); if it
+/// flips or a constraint could not be made integral, the quantization is redone with a
+/// finer grid (`Integer_grid_options::refinement_factor`), and if it still fails the report
+/// says so and `out` is not written.
 /// \tparam TriangleMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
 ///         (corner at `target(h)` in `face(h)`), e.g. as `parameterize()` writes it
