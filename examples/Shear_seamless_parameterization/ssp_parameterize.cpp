@@ -87,7 +87,8 @@ static void usage(std::ostream& out)
          "  --image-size N   pictures of N x N pixels, 16 to 8192 (default 800)\n"
          "  --view D[,U]     look along direction D (with up vector U) instead of the default view\n"
          "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n"
-         "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ)\n"
+         "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ);\n"
+         "                   the boundary edges are then iso-lines of the map too\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
          "  --quads-target N about N quads (default 1000)\n";
 }
@@ -365,6 +366,8 @@ struct Program
                           : feature_edges == "polylines" ? SSP::Feature_edges::User : SSP::Feature_edges::Detected_and_user;
     options.align_to_features = features != "off";
     options.feature_iso_lines = features == "iso";
+    // a quad mesh's boundary is made of quad edges: the map's boundary must be iso-lines
+    options.boundary_iso_lines = !quads_obj.empty();
     options.feature_angle = feature_angle;
     options.newton.max_iterations = max_iterations;
     options.field.curvature_alignment_weight = curvature_weight;

@@ -58,6 +58,11 @@ struct Parameterization_options
   /// flipped are released, then, if needed, all (`Iso_line_report::released_for_layout`).
   /// False: the field is aligned, the map free.
   bool feature_iso_lines = true;
+  /// whether the boundary edges are iso-lines of the map too (u or v constant along each, by
+  /// the same constraints and release rules as `feature_iso_lines`; needs the field aligned with
+  /// the boundary, `Cross_field_options::align_to_boundary`): what a quad mesh needs, whose
+  /// boundary must be made of quad edges (`ssp_parameterize --quads` turns it on).
+  bool boundary_iso_lines = false;
   bool cancel_adjacent_cones = true;  ///< cancel adjacent cones of opposite signs
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options

@@ -571,11 +571,22 @@ private:
     problem.reset(new Seamless_problem<TriangleMesh>(tm, space));
     r.space_seconds = phase.end(std::to_string(r.seam_wedges) + " UV corners, " + std::to_string(problem->dimension()) +
                                 " unknowns");
-    if(options.feature_iso_lines && fo.align_to_features && sharp_edges > 0 && !given_start && !field_from_start)
+    // the edges made iso-lines: the feature edges (feature_iso_lines) and the boundary edges
+    // (boundary_iso_lines, for quad meshes: a boundary that is not an iso-line cannot be one of
+    // the quads' edges); the release rules below are the same for both
+    std::optional<Edge_bool_map> iso_features;
+    std::size_t border_edges = 0;
+    if(options.boundary_iso_lines && fo.align_to_boundary)
+      for(auto e : edges(tm)) border_edges += is_border(e, tm) ? 1 : 0;
+    const bool iso_sharp = options.feature_iso_lines && fo.align_to_features && sharp_edges > 0;
+    if((iso_sharp || border_edges > 0) && !given_start && !field_from_start)
     {
       phase.start("feature iso-lines");
+      iso_features.emplace(get(CGAL::dynamic_edge_property_t<bool>(), tm));
+      for(auto e : edges(tm))
+        put(*iso_features, e, (iso_sharp && bool(get(w.features, e))) || (border_edges > 0 && is_border(e, tm)));
       Linear_subspace subspace;
-      compute_iso_line_subspace(tm, *problem, w.features, subspace, &r.iso_lines);
+      compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines);
       space.restrict_to(std::move(subspace));
       r.space_seconds += phase.end(std::to_string(r.iso_lines.constrained_edges) + " of " +
                                    std::to_string(r.iso_lines.feature_edges) + " feature edges, " +
@@ -619,7 +630,6 @@ private:
     // untangling rounds (5, then 30): the Poisson layout with stiffening is flip-free on the CAD
     // meshes tried; where it is not (spurious sharp edges of organic meshes, bull.off), many
     // rounds cost more than they save.
-    std::optional<Edge_bool_map> iso_features;
     for(int attempt = 0;; ++attempt)
     {
       Initial_layout_options la = lo;
