@@ -236,6 +236,7 @@ public:
     std::vector<int> phase;  // 0 cone points, 1 boundary lines, 2 seam translations
     std::vector<std::pair<Row, Row>> cone_points;  // (u, v) of one wedge per cone
     std::vector<vertex_descriptor> cone_vertex;    // its vertex
+    std::vector<std::pair<Row, Row>> equalities;   // boundary edges on iso-lines: the ends' constant coordinate
     int current_phase = 2;
     std::map<std::vector<std::pair<std::size_t, long long>>, std::size_t> unique;
     auto push = [&](Row row) {
@@ -311,12 +312,18 @@ public:
         if(std::abs(d.imag()) <= t20 * std::abs(d.real())) fixed_coordinate = 1;
         else if(std::abs(d.real()) <= t20 * std::abs(d.imag())) fixed_coordinate = 0;
         if(fixed_coordinate < 0) { ++r.unaligned_boundary_edges; continue; }
-        for(std::size_t w : {wa, wb})
+        Row ends[2];
+        for(int k = 0; k < 2; ++k)
         {
           Row re, im;
-          add_wedge(re, im, w, C(1, 0));
-          push(fixed_coordinate == 0 ? re : im);
+          add_wedge(re, im, k == 0 ? wa : wb, C(1, 0));
+          ends[k] = fixed_coordinate == 0 ? re : im;
+          push(ends[k]);
         }
+        // an edge on an iso-line of the input (Parameterization_options::boundary_iso_lines):
+        // its ends stay on one line, an equality, not two independent roundings
+        const double along = fixed_coordinate == 0 ? std::abs(d.real()) : std::abs(d.imag());
+        if(along <= 1e-9 * (std::abs(x0[wa]) + std::abs(x0[wb]) + 1e-300)) equalities.emplace_back(ends[0], ends[1]);
       }
     r.constraints = rows.size();
 
@@ -409,12 +416,58 @@ public:
       functional[p] = cp.first;
       functional[q] = cp.second;
     }
+    // the equalities likewise: one unknown of each difference (coefficient +-1) is replaced by
+    // the difference itself, fixed to 0 before any rounding
+    std::vector<char> equality_column(N, 0);
+    auto row_key = [](const Row& row) {
+      std::map<std::size_t, double> mm;
+      for(const auto& e : row) mm[e.first] += e.second;
+      std::vector<std::pair<std::size_t, long long>> k;
+      for(const auto& e : mm) if(std::abs(e.second) > 1e-12) k.emplace_back(e.first, std::llround(e.second * 1e9));
+      return k;
+    };
+    for(const auto& eqn : equalities)
+    {
+      const auto ia = unique.find(row_key(eqn.first)), ib = unique.find(row_key(eqn.second));
+      if(ia == unique.end() || ib == unique.end() || ia->second == ib->second) continue;
+      Sparse_row diff = cur[ib->second];
+      for(const auto& e : cur[ia->second]) diff[e.first] -= e.second;
+      for(auto it = diff.begin(); it != diff.end();) it = std::abs(it->second) <= 1e-12 ? diff.erase(it) : std::next(it);
+      long pick = -1;
+      for(const auto& e : diff)
+        if(!substituted[e.first] && e.first / 2 != m && std::abs(std::abs(e.second) - 1.) < 1e-9) { pick = long(e.first); break; }
+      if(pick < 0) continue;
+      const std::size_t c = std::size_t(pick);
+      const double cc = diff.at(c);
+      const Sparse_row dd = diff;
+      std::set<std::size_t> touched_rows(col_rows[c].begin(), col_rows[c].end());
+      for(std::size_t i : touched_rows)
+      {
+        Sparse_row& row = cur[i];
+        const auto ic = row.find(c);
+        if(ic == row.end() || ic->second == 0.) continue;
+        const double w = ic->second / cc;
+        row.erase(ic);
+        for(const auto& e : dd) if(e.first != c) { row[e.first] -= w * e.second; col_rows[e.first].push_back(i); }
+        row[c] += w;
+        for(auto it = row.begin(); it != row.end();) it = std::abs(it->second) <= 1e-12 ? row.erase(it) : std::next(it);
+      }
+      substituted[c] = 1;
+      equality_column[c] = 1;
+      Row f = eqn.second;
+      for(const auto& e : eqn.first) f.emplace_back(e.first, -e.second);
+      functional[c] = f;
+    }
     // the integer unknowns: the columns of z' that occur in a constraint
     std::vector<std::size_t> columns;
     std::vector<int> column_phase(N, 3);
     for(std::size_t i = 0; i < nr; ++i)
       for(const auto& e : cur[i]) column_phase[e.first] = (std::min)(column_phase[e.first], phase[i]);
-    for(std::size_t j = 0; j < N; ++j) if(column_phase[j] < 3) columns.push_back(j);
+    for(std::size_t j = 0; j < N; ++j)
+    {
+      if(equality_column[j] && column_phase[j] < 3) column_phase[j] = -1;
+      if(column_phase[j] < 3) columns.push_back(j);
+    }
     const std::size_t nf = columns.size();
     Eigen::SparseMatrix<double> F(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(N));
     {
@@ -469,7 +522,7 @@ public:
         // cone points first, then boundary lines, then the translations; closest to an integer first
         long best = -1;
         double best_d = 2.;
-        int best_phase = 3;
+        int best_phase = 3;  // -1: the equalities, first
         for(std::size_t a : act)
         {
           if(state[a] != 0 || column_phase[columns[a]] > best_phase) continue;
@@ -480,7 +533,7 @@ public:
         const std::size_t a = std::size_t(best);
         const double ga = g[Eigen::Index(a)];
         const auto fo = forced.find(columns[a]);
-        const double target = std::round(ga) + (fo == forced.end() ? 0 : fo->second);
+        const double target = equality_column[columns[a]] ? 0. : std::round(ga) + (fo == forced.end() ? 0 : fo->second);
         column_g[columns[a]] = ga;
         fix_order[columns[a]] = long(fixed.size());
         const Eigen::Index pa = Eigen::Index(pos[a]);
