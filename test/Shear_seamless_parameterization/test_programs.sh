@@ -565,6 +565,12 @@ case_quads_writes_a_closed_quad_mesh() {
   "$P" "$E8" --quiet --quads q2.obj --quad-size 0.03 > out2.txt || fail "--quad-size failed: $(cat out2.txt)"
   read -r f2 v2 < <(check_quad_obj q2.obj -2)
   [ "$f2" -gt "$f1" ] || fail "--quad-size 0.03 gave $f2 quads, --quads-target 400 gave $f1"
+  # a mesh with boundaries: --quads makes them iso-lines of the map (boundary_iso_lines), so
+  # they can be quad edges; without that holes.off was refused ("the boundary is not on
+  # integer iso-lines")
+  "$P" "$DEMO/holes.off" --quiet --quads qh.obj > outh.txt || fail "--quads on holes.off failed: $(cat outh.txt)"
+  grep -q '^quads .* genus 0, manifold' outh.txt || fail "no open quad mesh: $(cat outh.txt)"
+  [ -s qh.obj ] || fail "holes.off: no quad mesh written"
   refused "$P" "$E8" --quads q3.obj --quad-size 0
   refused "$P" "$E8" --quads q3.obj --quads-target x
   refused "$P" "$E8" --quads no/such/dir/q.obj

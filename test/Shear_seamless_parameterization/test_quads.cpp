@@ -520,4 +520,52 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
   EXPECT_EQ(stiff.attempts, 1);
 }
 
+// Parameterization_options::boundary_iso_lines on CGAL's holes.off (boundaries of several
+// holes): with it every boundary edge is an iso-line of the map (u or v constant), and the
+// quantization keeps each on one integer line (an equality of its ends), so an open quad mesh
+// comes out; without it the boundary is not on iso-lines and the quads are refused
+TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
+{
+  for(bool on : {false, true})
+  {
+    Mesh m;
+    read_demo("holes.off", m);
+    SSP::Parameterization_options options;
+    options.boundary_iso_lines = on;
+    UV_map uv = corner_uv(m);
+    SSP::Parameterization_report pr;
+    ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+    EXPECT_EQ(pr.flipped_faces, 0u);
+    std::size_t boundary = 0, aligned = 0;
+    for(halfedge_descriptor h : m.halfedges())
+    {
+      if(!m.is_border(m.opposite(h)) || m.is_border(h)) continue;
+      ++boundary;
+      const Point_2 a = uv[m.prev(h)], b = uv[h];
+      const double du = std::abs(b.x() - a.x()), dv = std::abs(b.y() - a.y());
+      aligned += (std::min)(du, dv) <= 1e-9 * (std::max)(du, dv) ? 1 : 0;
+    }
+    ASSERT_GT(boundary, 0u);
+    Mesh quads;
+    SSP::Quad_extraction_report qr;
+    const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, SSP::Integer_grid_options(), &qr);
+    std::cout << "holes, boundary iso-lines " << on << ": " << aligned << " of " << boundary << " boundary edges axis-aligned; "
+              << (g.ok ? "quads " + std::to_string(qr.quads) : "refused: " + g.message) << std::endl;
+    if(!on)
+    {
+      EXPECT_LT(aligned, boundary / 2);
+      EXPECT_FALSE(g.ok);
+      continue;
+    }
+    EXPECT_EQ(aligned, boundary);
+    ASSERT_TRUE(g.ok) << g.message;
+    EXPECT_TRUE(qr.manifold);
+    EXPECT_FALSE(qr.closed);
+    EXPECT_EQ(qr.genus, 0);
+    EXPECT_GT(qr.quads, 500u);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
+    for(auto f : quads.faces()) EXPECT_EQ(quads.degree(f), 4u);
+  }
+}
+
 } // namespace
