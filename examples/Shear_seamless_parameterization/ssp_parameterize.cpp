@@ -25,6 +25,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,9 @@ static void usage(std::ostream& out)
          "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ);\n"
          "                   the boundary edges are then iso-lines of the map too\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
-         "  --quads-target N about N quads (default 1000)\n";
+         "  --quads-target N about N quads (default 1000)\n"
+         "  --quad-iterations N  Newton iterations on the rounded map with the integers fixed, the\n"
+         "                   energy of the run (default 30; 0 writes the rounded map as it is)\n";
 }
 
 // The energies of --energy: option value, table label, regularizer.
@@ -203,6 +206,7 @@ struct Program
   double curvature_weight = -1., merge_cones = -1.;  // -1: the default of the field
   std::string quads_obj;             // --quads
   SSP::Integer_grid_options quad_options;
+  std::optional<SSP::Quad_mesh_output> quad_result;  // of --quads, for the JSON
   // results
   bool have_given_map = false;
   SSP::Distortion_report given_map;  // the map given with --input-uv, measured as the results are
@@ -266,6 +270,7 @@ struct Program
       else if(a == "--quads") quads_obj = args.value();
       else if(a == "--quad-size") quad_options.quad_size = ssp_cli::parse_double(a, args.value(), 1e-300, 1e300);
       else if(a == "--quads-target") quad_options.target_quads = std::size_t(ssp_cli::parse_integer(a, args.value(), 1, 100000000));
+      else if(a == "--quad-iterations") quad_options.optimization.max_iterations = int(ssp_cli::parse_integer(a, args.value(), 0, 100000));
       else args.take_input(input);
     }
     if(curvature_weight > 0. && field != "curvature")
@@ -341,7 +346,22 @@ struct Program
           << json_of(run.report.components[c]) << "}";
       o << "]}";
     }
-    o << "]}\n";
+    o << "],\n \"quads\": ";
+    if(quad_result)
+    {
+      const SSP::Quad_mesh_output& q = *quad_result;
+      o << "{\"ok\": " << (q.grid.ok && q.extraction.ok() ? "true" : "false") << ", \"quad_size\": " << json_number(q.grid.quad_size)
+        << ", \"quantizations\": " << q.grid.attempts << ", \"quads\": " << q.extraction.quads << ", \"vertices\": "
+        << q.extraction.vertices << ", \"irregular_vertices\": " << q.extraction.irregular_vertices.size()
+        << ", \"genus\": " << q.extraction.genus << ", \"closed\": " << (q.extraction.closed ? "true" : "false")
+        << ", \"reoptimization_iterations\": " << q.grid.optimization.iterations << ", \"reoptimization_kept\": "
+        << (q.grid.optimization.kept ? "true" : "false") << ", \"energy_rounded\": " << json_number(q.grid.optimization.initial_energy)
+        << ", \"energy_reoptimized\": " << json_number(q.grid.optimization.final_energy) << ", \"seconds\": "
+        << json_number(q.grid.seconds) << ", \"quality\": " << (q.extraction.quads > 0 ? q.quality.to_json() : std::string("null")) << "}";
+    }
+    else
+      o << "null";
+    o << "}\n";
     return o.str();
   }
 
@@ -368,6 +388,9 @@ struct Program
     options.feature_iso_lines = features == "iso";
     // a quad mesh's boundary is made of quad edges: the map's boundary must be iso-lines
     options.boundary_iso_lines = !quads_obj.empty();
+    // the rounded map is re-optimized with the run's energy
+    quad_options.optimization.regularizer = options.regularizer;
+    quad_options.optimization.shear_weight = options.shear_weight;
     options.feature_angle = feature_angle;
     options.newton.max_iterations = max_iterations;
     options.field.curvature_alignment_weight = curvature_weight;
@@ -526,6 +549,7 @@ struct Program
     {
       SSP::Quad_mesh_output quads;
       const bool ok = SSP::write_quads_of_seamless_map(sm, corner_uv, quads_obj, quad_options, quads, message);
+      quad_result = quads;
       std::cout << quads.summary();
       if(!ok) return fail("--quads " + quads_obj + ": " + message);
       written.push_back(quads_obj);

@@ -557,7 +557,9 @@ PY
 }
 
 case_quads_writes_a_closed_quad_mesh() {
-  "$P" "$E8" --quiet --quads q.obj --quads-target 400 > out.txt || fail "--quads failed: $(cat out.txt)"
+  "$P" "$E8" --quiet --quads q.obj --quads-target 400 --json q.json > out.txt || fail "--quads failed: $(cat out.txt)"
+  [ "$(json q.json "j['quads']['ok'] and j['quads']['genus'] == 2 and j['quads']['reoptimization_iterations'] > 0 and j['quads']['quality']['faces'] == j['quads']['quads'] > 0")" = True ] ||
+    fail "--json: no quads object: $(json q.json "j['quads']")"
   grep -q '^quads .* genus 2, closed, manifold' out.txt || fail "no quads line: $(cat out.txt)"
   grep -q '^quality ' out.txt || fail "no quality line: $(cat out.txt)"
   read -r f1 v1 < <(check_quad_obj q.obj -2)
@@ -571,6 +573,21 @@ case_quads_writes_a_closed_quad_mesh() {
   "$P" "$DEMO/holes.off" --quiet --quads qh.obj > outh.txt || fail "--quads on holes.off failed: $(cat outh.txt)"
   grep -q '^quads .* genus 0, manifold' outh.txt || fail "no open quad mesh: $(cat outh.txt)"
   [ -s qh.obj ] || fail "holes.off: no quad mesh written"
+  # the rounded map is re-optimized with the integers fixed (--quad-iterations, default 30), with
+  # the run's energy (--shear-weight, --energy): its energy line says so
+  grep -q '^integers    fixed [0-9]* unknowns; energy [0-9.]* -> [0-9.]* in [1-9][0-9]* Newton iterations, ' out.txt ||
+    fail "no re-optimization line: $(cat out.txt)"
+  "$P" "$E8" --quiet --quads q4.obj --quads-target 400 --quad-iterations 0 > out4.txt || fail "--quad-iterations 0 failed"
+  grep -q '^integers    the rounded map, not re-optimized' out4.txt || fail "--quad-iterations 0 re-optimized: $(cat out4.txt)"
+  "$P" "$E8" --quiet --quads q4.obj --quads-target 400 --quad-iterations 1 > out5.txt || fail "--quad-iterations 1 failed"
+  grep -q ' in 1 Newton iterations' out5.txt || fail "--quad-iterations 1: $(grep integers out5.txt)"
+  start_energy() { sed -n 's/^integers .* energy \([0-9.]*\) -> .*/\1/p' "$1"; }
+  "$P" "$E8" --quiet --quads q4.obj --quads-target 400 --shear-weight 0 > out6.txt || fail "--shear-weight 0 --quads failed"
+  "$P" "$E8" --quiet --quads q4.obj --quads-target 400 --energy mips > out7.txt || fail "--energy mips --quads failed"
+  python3 -c "import sys; d, s, m = map(float, sys.argv[1:]); sys.exit(0 if s < d and m < d - 1 else 1)" \
+    "$(start_energy out.txt)" "$(start_energy out6.txt)" "$(start_energy out7.txt)" ||
+    fail "the re-optimization's energy ignores --shear-weight or --energy: $(start_energy out.txt) $(start_energy out6.txt) $(start_energy out7.txt)"
+  refused "$P" "$E8" --quads q3.obj --quad-iterations -1
   refused "$P" "$E8" --quads q3.obj --quad-size 0
   refused "$P" "$E8" --quads q3.obj --quads-target x
   refused "$P" "$E8" --quads no/such/dir/q.obj

@@ -568,4 +568,104 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
   }
 }
 
+// The affine subspace of the re-optimization: {y : R y = R y0}, y = N z + offset. Every point
+// keeps R y = R y0, every direction N p is in the kernel of R, and z = y[free] is exact.
+TEST(QuadPipeline, AffineSubspaceKeepsTheFixedValues)
+{
+  const int n = 9;
+  std::vector<Eigen::Triplet<double>> t = {{0, 1, 1.}, {1, 2, 1.}, {1, 4, -1.}, {2, 3, 0.5}, {2, 5, 0.5}, {2, 7, -1.},
+                                           {3, 2, 2.}, {3, 4, -2.}};  // row 3 = 2 row 1: implied
+  Eigen::SparseMatrix<double, Eigen::RowMajor> R(4, n);
+  R.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd y0(n);
+  for(int i = 0; i < n; ++i) y0[i] = std::sin(1.7 * i + 0.3) * 3.;
+  const SSP::Linear_subspace s = SSP::internal::affine_subspace_through(R, y0);
+  EXPECT_TRUE(s.is_affine());
+  EXPECT_EQ(s.dimension(), std::size_t(n - 3));
+  EXPECT_LT((s.y(s.z(y0)) - y0).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(s.residual(y0), 1e-12);
+  for(std::size_t k = 0; k < s.free.size(); ++k) EXPECT_EQ(s.offset[s.free[k]], 0.);
+  Eigen::VectorXd z(Eigen::Index(s.dimension()));
+  for(Eigen::Index i = 0; i < z.size(); ++i) z[i] = std::cos(0.9 * double(i)) * 5.;
+  EXPECT_LT((R * s.y(z) - R * y0).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((R * s.direction(z)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((s.y(z) - s.direction(z)).cwiseAbs().maxCoeff(), 0.1);  // the offset: a point is not a direction
+  // the linear subspace through 0 of the same rows: no offset
+  SSP::Linear_subspace lin = s;
+  lin.offset.resize(0);
+  EXPECT_FALSE(lin.is_affine());
+  EXPECT_LT((lin.y(z) - lin.direction(z)).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// Integer_grid_options::optimization: the rounded map re-optimized with its integers fixed, on
+// CGAL's eight.off (iso+shear), at one grid size. With it the energy decreases, the integers
+// stay (the quads are extracted from the re-optimized map: a valid quad mesh, cones at the
+// irregular vertices), and the quads are closer to square (measured: mean |angle - 90| 4.77 ->
+// 4.37 degrees at 1000 quads); max_iterations 0 writes the rounded map; the shear weight and
+// the regularizer are the energy's (the same start: its energy tells which one ran).
+TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
+{
+  Mesh m;
+  read_demo("eight.off", m);
+  SSP::Parameterization_options options;
+  UV_map uv = corner_uv(m);
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  double h = 0.;
+  auto run = [&](int iterations, double shear_weight, SSP::Regularizer regularizer, SSP::Quad_quality_statistics* quality) {
+    SSP::Integer_grid_options go;
+    go.target_quads = 1000;
+    go.quad_size = h;
+    go.optimization.max_iterations = iterations;
+    go.optimization.shear_weight = shear_weight;
+    go.optimization.regularizer = regularizer;
+    Mesh quads;
+    SSP::Quad_extraction_report qr;
+    const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &qr);
+    EXPECT_TRUE(g.ok) << g.message;
+    EXPECT_TRUE(qr.ok()) << qr.message;
+    EXPECT_TRUE(qr.manifold && qr.closed);
+    EXPECT_EQ(qr.genus, 2);
+    EXPECT_EQ(qr.irregular_vertices.size(), std::size_t(pr.field.cones));
+    if(quality != nullptr) *quality = SSP::quad_quality(quads);
+    return g;
+  };
+  SSP::Quad_quality_statistics rounded_q, optimized_q;
+  const SSP::Integer_grid_report rounded = run(0, 10., SSP::Regularizer::Symmetric_Dirichlet, &rounded_q);
+  h = rounded.quad_size;
+  EXPECT_FALSE(rounded.optimization.ran);
+  EXPECT_FALSE(rounded.optimization.kept);
+  EXPECT_EQ(rounded.optimization.iterations, 0);
+  const SSP::Integer_grid_report optimized = run(30, 10., SSP::Regularizer::Symmetric_Dirichlet, &optimized_q);
+  std::cout << "eight, integers fixed: energy " << optimized.optimization.initial_energy << " -> "
+            << optimized.optimization.final_energy << " in " << optimized.optimization.iterations << " iterations ("
+            << optimized.optimization.fixed_unknowns << " unknowns fixed), mean |angle - 90| "
+            << rounded_q.mean_angle_deviation << " -> " << optimized_q.mean_angle_deviation << std::endl;
+  EXPECT_EQ(optimized.quad_size, h);
+  EXPECT_TRUE(optimized.optimization.ran);
+  EXPECT_TRUE(optimized.optimization.kept);
+  EXPECT_GT(optimized.optimization.iterations, 0);
+  EXPECT_LE(optimized.optimization.iterations, 30);
+  EXPECT_LT(optimized.optimization.final_energy, optimized.optimization.initial_energy);
+  EXPECT_GT(optimized.optimization.fixed_unknowns, 20u);
+  EXPECT_LT(optimized_q.mean_angle_deviation, rounded_q.mean_angle_deviation - 0.1);
+  // one iteration: less decrease than thirty
+  const SSP::Integer_grid_report one = run(1, 10., SSP::Regularizer::Symmetric_Dirichlet, nullptr);
+  EXPECT_EQ(one.optimization.iterations, 1);
+  EXPECT_GT(one.optimization.final_energy, optimized.optimization.final_energy);
+  // the energy: without the shear term the start's energy is lower (E_shear > 0); MIPS is below
+  // the symmetric Dirichlet energy for every J (|J|^2 / det J < |J|^2 (1 + 1 / det^2 J))
+  const SSP::Integer_grid_report no_shear = run(30, 0., SSP::Regularizer::Symmetric_Dirichlet, nullptr);
+  const SSP::Integer_grid_report mips = run(30, 10., SSP::Regularizer::MIPS, nullptr);
+  const SSP::Integer_grid_report smooth = run(30, 10., SSP::Regularizer::Smoothness, nullptr);
+  EXPECT_LT(no_shear.optimization.initial_energy, optimized.optimization.initial_energy - 1e-3);
+  EXPECT_LT(mips.optimization.initial_energy, optimized.optimization.initial_energy - 1.);
+  for(const SSP::Integer_grid_report* g : {&no_shear, &mips, &smooth})
+  {
+    EXPECT_TRUE(g->optimization.kept);
+    EXPECT_LT(g->optimization.final_energy, g->optimization.initial_energy);
+  }
+  EXPECT_NE(smooth.optimization.initial_energy, optimized.optimization.initial_energy);
+}
+
 } // namespace

@@ -320,7 +320,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         if(!analyzed && !solver.analyze_pattern(H)) return false;
         analyzed = true;
         if(!solver.factorize(H) || !solver.solve(-g, pz)) return false;
-        p = subspace.y(pz);
+        p = subspace.direction(pz);
         return true;
       }
       poisson->evaluate(zero, g, H, Eigenvalue_filter::Clamp, 0.);

@@ -5,6 +5,7 @@
 #ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTEGER_GRID_MAP_H
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTEGER_GRID_MAP_H
 
+#include <CGAL/Shear_seamless_parameterization/Integer_grid_optimization.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
@@ -57,6 +58,14 @@ struct Integer_grid_options
   int max_stiffening_rounds = 4;
   /// the factor of a flipped face's weight in each stiffening round
   double stiffening_factor = 8.;
+  /// when the map still flips triangles after the stiffening, it is untangled with the integers
+  /// fixed (the barrier-free energy of the initial layout, `Initial_layout_options`), at most
+  /// this many rounds (0: no untangling), before a refinement
+  int max_untangling_rounds = 30;
+  /// the re-optimization of the rounded map with the integers fixed (the pipeline's energy, the
+  /// foldover-free Newton: `reoptimize_integer_grid_map()`); `optimization.max_iterations = 0`
+  /// writes the rounded map as it is
+  Integer_grid_optimization_options optimization;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationQuads
@@ -78,6 +87,9 @@ struct Integer_grid_report
   double mean_displacement = 0.;   ///< mean distance (grid units) between the wedges of the map written and of the scaled input
   std::size_t flipped_faces = 0;   ///< faces with non-positive UV orientation in the last quantization
   int stiffening_rounds = 0;       ///< stiffening rounds of the last quantization (see `Integer_grid_options::max_stiffening_rounds`)
+  int untangling_rounds = 0;       ///< untangling rounds of the last quantization (see `Integer_grid_options::max_untangling_rounds`)
+  bool untangled = false;          ///< whether the map written was untangled (it flipped after the stiffening)
+  Integer_grid_optimization_report optimization;  ///< the re-optimization with the integers fixed
   double seconds = 0.;             ///< run time
 };
 
@@ -109,6 +121,8 @@ public:
 
   std::vector<C> x0;            // input wedge UVs
   std::vector<C> x;             // result, grid units
+  Eigen::VectorXd z_result;     // its unknowns (the space's free unknowns, then the global translation), grid units
+  Eigen::SparseMatrix<double, Eigen::RowMajor> fixed_rows;  // the functionals of z_result that were made integers
   double uv_area = 0.;
 
   static C quarter_turns(int k)
@@ -142,6 +156,115 @@ public:
       uv_area += 0.5 * ((b - a).real() * (c - a).imag() - (b - a).imag() * (c - a).real());
     }
     return true;
+  }
+
+  // snaps the wedges to integers as extract_quads() does (within 1e-9 max(1, max |uv|)), so that
+  // the orientation test sees the map the extraction will see: a triangle squeezed onto an
+  // iso-line by the rounding is degenerate there, and counts as flipped here; returns the
+  // indices of the faces without positive orientation
+  std::vector<std::size_t> snap_and_find_flipped(std::vector<C>& xv, bool print = false) const
+  {
+    double extent = 1.;
+    for(const C& c : xv) extent = (std::max)(extent, (std::max)(std::abs(c.real()), std::abs(c.imag())));
+    auto snap = [&](double v) {
+      const double rv = std::round(v);
+      return std::abs(v - rv) <= 1e-9 * extent ? rv : v;
+    };
+    for(C& c : xv) c = C(snap(c.real()), snap(c.imag()));
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+    std::vector<std::size_t> flipped;
+    std::size_t fi = 0;
+    for(auto f : faces(tm))
+    {
+      const auto h0 = halfedge(f, tm);
+      const C a = xv[space.wedge(h0)], bb = xv[space.wedge(next(h0, tm))], c = xv[space.wedge(next(next(h0, tm), tm))];
+      if(CGAL::orientation(Epick::Point_2(a.real(), a.imag()), Epick::Point_2(bb.real(), bb.imag()),
+                           Epick::Point_2(c.real(), c.imag())) != CGAL::LEFT_TURN)
+      {
+        flipped.push_back(fi);
+#ifdef CGAL_SSP_QUAD_DEBUG
+        if(print)
+        {
+          std::cerr << "  flipped face " << fi << ":";
+          for(auto hh : {h0, next(h0, tm), next(next(h0, tm), tm)}) std::cerr << " " << xv[space.wedge(hh)];
+          std::cerr << "\n";
+        }
+#else
+        (void)print;
+#endif
+      }
+      ++fi;
+    }
+    return flipped;
+  }
+
+  // the rows of the fixed integers over the space's unknowns (the global translation, fixed
+  // too, taken out), and y = the rounded map's unknowns in the units of the input
+  void affine_problem(double h, Eigen::SparseMatrix<double, Eigen::RowMajor>& R, Eigen::VectorXd& y) const
+  {
+    const Eigen::Index d = Eigen::Index(2 * space.free_count());
+    std::vector<Eigen::Triplet<double>> rt;
+    for(Eigen::Index i = 0; i < fixed_rows.outerSize(); ++i)
+      for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(fixed_rows, i); it; ++it)
+        if(it.col() < d) rt.emplace_back(int(i), int(it.col()), it.value());
+    R.resize(fixed_rows.rows(), d);
+    R.setFromTriplets(rt.begin(), rt.end());
+    y = h * z_result.head(d);
+  }
+
+  // takes the map y (units of the input) if it keeps the integers and, snapped, flips nothing
+  bool accept(const Eigen::VectorXd& y, double h, Integer_grid_report& r)
+  {
+    const Eigen::Index d = Eigen::Index(2 * space.free_count());
+    Eigen::VectorXd z = z_result;
+    z.head(d) = y / h;
+    const Eigen::VectorXd g = fixed_rows * z;
+    for(Eigen::Index i = 0; i < g.size(); ++i)
+      if(!(std::abs(g[i] - std::round(g[i])) <= 1e-6)) return false;
+    const C s(z_result[d], z_result[d + 1]);
+    const Eigen::VectorXd xt = space.T() * y;
+    std::vector<C> xn(space.wedge_count());
+    for(std::size_t w = 0; w < xn.size(); ++w) xn[w] = C(xt[Eigen::Index(2 * w)], xt[Eigen::Index(2 * w + 1)]) / h + s;
+    if(!snap_and_find_flipped(xn).empty()) return false;
+    double disp = 0.;
+    for(std::size_t w = 0; w < xn.size(); ++w) disp += std::abs(xn[w] - x0[w] / h);
+    r.mean_displacement = xn.empty() ? 0. : disp / double(xn.size());
+    x.swap(xn);
+    z_result = z;
+    return true;
+  }
+
+  // A rounded map that still flips after the stiffening, untangled with its integers fixed: the
+  // untangling of the initial layout (Garanzha et al. 2021) on the affine subspace.
+  void untangle(Integer_grid_report& r)
+  {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> R;
+    Eigen::VectorXd y;
+    affine_problem(r.quad_size, R, y);
+    Seamless_space<TriangleMesh> restricted = space;
+    restricted.restrict_to(internal::affine_subspace_through(R, y));
+    if(restricted.subspace().dimension() == 0) return;
+    const Seamless_problem<TriangleMesh> problem(tm, restricted);
+    Initial_layout_options lo;
+    Initial_layout_statistics st;
+    const std::size_t left = internal::untangle<Default_solver_traits>(problem, y, lo, st, nullptr, options.max_untangling_rounds);
+    r.untangling_rounds = st.untangling_rounds;
+    if(left != 0 || !accept(y, r.quad_size, r)) return;
+    r.untangled = true;
+    r.flipped_faces = 0;
+    r.ok = true;
+    r.message.clear();
+  }
+
+  // The rounded map re-optimized with its integers fixed (Integer_grid_options::optimization),
+  // in the units of the input (the energies' scale); kept if accept() takes it.
+  void reoptimize(Integer_grid_report& r)
+  {
+    Eigen::SparseMatrix<double, Eigen::RowMajor> R;
+    Eigen::VectorXd y;
+    affine_problem(r.quad_size, R, y);
+    r.optimization = reoptimize_integer_grid_map(tm, space, R, y, options.optimization);
+    r.optimization.kept = r.optimization.ran && accept(y, r.quad_size, r);
   }
 
   // complex unknown j < m: y_j; j == m: the global translation s
@@ -624,16 +747,7 @@ public:
           disp += std::abs(x[w] - C(xs[Eigen::Index(2 * w)], xs[Eigen::Index(2 * w + 1)]));
         }
         r.mean_displacement = n > 0 ? disp / double(n) : 0.;
-        // snap to integers as extract_quads() does (within 1e-9 max(1, max |uv|)), so that the
-        // orientation test below sees the map the extraction will see: a triangle squeezed onto an
-        // iso-line by the rounding is degenerate there, and counts as flipped here
-        double extent = 1.;
-        for(const C& c : x) extent = (std::max)(extent, (std::max)(std::abs(c.real()), std::abs(c.imag())));
-        auto snap = [&](double v) {
-          const double rv = std::round(v);
-          return std::abs(v - rv) <= 1e-9 * extent ? rv : v;
-        };
-        for(C& c : x) c = C(snap(c.real()), snap(c.imag()));
+        const std::vector<std::size_t> flipped = snap_and_find_flipped(x, stiffening == 0);
         // every constraint is integral when its coefficients over the integer unknowns are; one
         // left with a fractional coefficient (a cone no substitution made integral) may not be
         for(std::size_t i = 0; i < nr; ++i)
@@ -645,29 +759,6 @@ public:
           else worst = (std::max)(worst, d);
         }
         r.implied = nr - r.unsatisfiable;
-        typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-        std::vector<std::size_t> flipped;
-        std::size_t fi = 0;
-        for(auto f : faces(tm))
-        {
-          const auto h0 = halfedge(f, tm);
-          const C a = x[space.wedge(h0)], bb = x[space.wedge(next(h0, tm))], c = x[space.wedge(next(next(h0, tm), tm))];
-          if(CGAL::orientation(Epick::Point_2(a.real(), a.imag()), Epick::Point_2(bb.real(), bb.imag()),
-                               Epick::Point_2(c.real(), c.imag())) != CGAL::LEFT_TURN)
-          {
-            flipped.push_back(fi);
-  #ifdef CGAL_SSP_QUAD_DEBUG
-            if(stiffening == 0)
-            {
-              std::cerr << "  flipped face " << fi << ":";
-              for(auto hh : {h0, next(h0, tm), next(next(h0, tm), tm)})
-                std::cerr << " " << x[space.wedge(hh)] << (angle_sum.count(target(hh, tm)) && std::abs(angle_sum[target(hh, tm)] - 2 * M_PI) > 0.5 ? " (cone)" : "");
-              std::cerr << "\n";
-            }
-  #endif
-          }
-          ++fi;
-        }
         r.flipped_faces = flipped.size();
 #ifdef CGAL_SSP_QUAD_DEBUG
         std::cerr << "h " << h << " stiffening " << stiffening << ": " << flipped.size() << " flipped, worst " << worst << "\n";
@@ -715,6 +806,8 @@ public:
         if(stiff.info() != Eigen::Success) break;
         z = solve_with_integers(stiff, stiff.solve(At * (L * xs)));
       }
+      z_result = z;  // for the re-optimization: the map and the integers it keeps
+      fixed_rows = FF;
 #ifdef CGAL_SSP_QUAD_DEBUG
       std::cerr << "h " << h << " pass " << pass << ": " << r.flipped_faces << " flipped, " << (retry ? "cones moved" : "no cone moved") << "\n";
 #endif
@@ -792,10 +885,12 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
   for(int attempt = 0; attempt <= (std::max)(0, options.max_refinements); ++attempt)
   {
     r = q.run(h);
+    if(!r.ok && r.unsatisfiable == 0 && r.flipped_faces > 0 && options.max_untangling_rounds > 0) q.untangle(r);
     r.attempts = attempt + 1;
     if(r.ok) break;  // flips, and roundings that leave a dependent constraint non-integral, are retried on a finer grid
     h *= options.refinement_factor;
   }
+  if(r.ok && options.optimization.max_iterations > 0) q.reoptimize(r);
   if(r.ok)
     for(auto hh : halfedges(tm))
     {
@@ -884,6 +979,12 @@ struct Quad_mesh_output
       << " quads, " << extraction.vertices << " vertices, " << extraction.irregular_vertices.size()
       << " irregular, genus " << extraction.genus << (extraction.closed ? ", closed" : "")
       << (extraction.manifold ? ", manifold" : "") << ", " << grid.seconds << " s\n";
+    if(grid.optimization.ran)
+      s << "integers    fixed " << grid.optimization.fixed_unknowns << " unknowns; energy " << grid.optimization.initial_energy
+        << " -> " << grid.optimization.final_energy << " in " << grid.optimization.iterations << " Newton iterations"
+        << (grid.optimization.kept ? "" : " (not kept: the rounded map is written)") << ", " << grid.optimization.seconds << " s\n";
+    else
+      s << "integers    the rounded map, not re-optimized\n";
     if(extraction.quads > 0)
       s << "quality     mean |angle - 90| " << quality.mean_angle_deviation << " deg, within 10 deg "
         << quality.fraction_within_10_degrees << ", scaled Jacobian mean " << quality.mean_scaled_jacobian << " min "

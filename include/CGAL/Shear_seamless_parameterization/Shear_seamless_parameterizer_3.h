@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/Cross_field_with_cones.h>
 #include <CGAL/Shear_seamless_parameterization/Cut_graph.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Frame_alignment_energy.h>
+#include <CGAL/Shear_seamless_parameterization/Energies/Pipeline_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/MIPS_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Shear_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Smoothness_energy.h>
@@ -53,19 +54,6 @@ enum class Start_stage
   Space,   ///< and the seamless space
   Layout   ///< and the start `y` (initial layout or given start map): the default
 };
-
-namespace internal {
-
-typedef Weighted_sum<Shear_energy, Symmetric_Dirichlet_energy, MIPS_energy, Frame_alignment_energy> Face_pipeline_energy;
-typedef Weighted_sum<Shear_energy, Smoothness_energy> Smooth_pipeline_energy;
-
-inline Face_pipeline_energy pipeline_energy(Regularizer r, double shear_weight)
-{
-  return Face_pipeline_energy({shear_weight, r == Regularizer::Symmetric_Dirichlet ? 1. : 0.,
-                               r == Regularizer::MIPS ? 1. : 0., r == Regularizer::Frame_alignment ? 1. : 0.});
-}
-
-} // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
 /// The pipeline of the paper as a parameterizer class, like CGAL's
@@ -273,7 +261,7 @@ public:
           // the smoothness energy is scale invariant and blind to the global scale; it is a
           // barrier (det J > 0) like the others
           CGAL_precondition(problem.hinge_count() > 0);
-          report.newton = run_newton(problem, internal::Smooth_pipeline_energy({m_options.shear_weight, 1.}), y, visitor);
+          report.newton = run_newton(problem, internal::smooth_pipeline_energy(m_options.shear_weight), y, visitor);
         }
         else
           report.newton = run_newton(problem, internal::pipeline_energy(m_options.regularizer, m_options.shear_weight), y, visitor);

@@ -96,13 +96,15 @@ public:
   /// returns the largest valid step along `p` (in `z`) from `z`
   double max_step(const Vector& z, const Vector& p, double t_max) const
   {
-    return m_problem.max_step(m_subspace.y(z), m_subspace.y(p), t_max);
+    return m_problem.max_step(m_subspace.y(z), m_subspace.direction(p), t_max);
   }
   /// returns the norm of the change `N p`
-  double change_norm(const Vector& p) const { return m_problem.change_norm(m_subspace.y(p)); }
-  /// returns whether the problem is scale invariant (the subspace is linear: so is the restriction)
+  double change_norm(const Vector& p) const { return m_problem.change_norm(m_subspace.direction(p)); }
+  /// returns whether the problem is scale invariant (on a linear subspace, when the problem is;
+  /// never on an affine one: scaling `z` does not scale `y`)
   bool scale_invariant() const
   {
+    if(m_subspace.is_affine()) return false;
     if constexpr(internal::has_scale_invariance<std::decay_t<Problem>>::value)
       return m_problem.scale_invariant();
     else
