@@ -14,6 +14,7 @@
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_map.h>
 #include <CGAL/Shear_seamless_parameterization/Map_from_corner_uv.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
+#include <CGAL/Shear_seamless_parameterization/Rendering/render_quad_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize_components.h>
 
 #include "command_line.h"
@@ -92,6 +93,8 @@ static void usage(std::ostream& out)
          "                   the boundary edges are then iso-lines of the map too\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
          "  --quads-target N about N quads (default 1000)\n"
+         "  --quads-png F    a picture of the quad mesh (PNG): its edges on the surface, each quad in\n"
+         "                   the heat color of its worst |corner angle - 90| (0 to 20 degrees)\n"
          "  --quad-iterations N  Newton iterations on the rounded map with the integers fixed, the\n"
          "                   energy of the run (default 30; 0 writes the rounded map as it is)\n";
 }
@@ -205,6 +208,7 @@ struct Program
   bool compare = false, quiet = false, repair = false, input_uv = false;
   double curvature_weight = -1., merge_cones = -1.;  // -1: the default of the field
   std::string quads_obj;             // --quads
+  std::string quads_png;             // --quads-png
   SSP::Integer_grid_options quad_options;
   std::optional<SSP::Quad_mesh_output> quad_result;  // of --quads, for the JSON
   // results
@@ -268,6 +272,7 @@ struct Program
       }
       else if(a == "--quiet") quiet = true;
       else if(a == "--quads") quads_obj = args.value();
+      else if(a == "--quads-png") quads_png = args.value();
       else if(a == "--quad-size") quad_options.quad_size = ssp_cli::parse_double(a, args.value(), 1e-300, 1e300);
       else if(a == "--quads-target") quad_options.target_quads = std::size_t(ssp_cli::parse_integer(a, args.value(), 1, 100000000));
       else if(a == "--quad-iterations") quad_options.optimization.max_iterations = int(ssp_cli::parse_integer(a, args.value(), 0, 100000));
@@ -304,6 +309,8 @@ struct Program
     outputs.add("--uv-layout", layout_png);
     outputs.add("--figure", figure_png);
     outputs.add("--quads", quads_obj);
+    outputs.add("--quads-png", quads_png);
+    if(!quads_png.empty() && quads_obj.empty()) throw ssp_cli::Usage_error("--quads-png draws the quad mesh of --quads: give --quads too");
     outputs.check({input});
   }
 
@@ -548,12 +555,34 @@ struct Program
     if(!quads_obj.empty())
     {
       SSP::Quad_mesh_output quads;
-      const bool ok = SSP::write_quads_of_seamless_map(sm, corner_uv, quads_obj, quad_options, quads, message);
+      Surface_mesh quad_mesh;
+      quads.grid = SSP::quad_mesh_from_seamless_map(sm, corner_uv, quad_mesh, quad_options, &quads.extraction);
+      if(quads.grid.ok) quads.quality = SSP::quad_quality(quad_mesh);
       quad_result = quads;
       std::cout << quads.summary();
-      if(!ok) return fail("--quads " + quads_obj + ": " + message);
+      if(!quads.grid.ok) return fail("--quads " + quads_obj + ": " + quads.grid.message);
+      if(SSP::write_quad_mesh_obj(quads_obj, quad_mesh, &message) != SSP::OK) return fail("--quads " + quads_obj + ": " + message);
       written.push_back(quads_obj);
       std::cout << "wrote " << quads_obj << "\n";
+      if(!quads_png.empty())
+      {
+        log("quad mesh picture");
+        SSP::Figure_options fo;
+        fo.width = fo.height = image_size;
+        fo.feature_color = SSP::Rgb(20, 20, 20);
+        fo.feature_line_width = 1.;
+        const SSP::Render_mesh rq = SSP::make_quad_render_mesh(quad_mesh);
+        fo.view = SSP::Orthographic_view::fitting(rq);
+        if(!view.empty())  // as the other pictures
+        {
+          const Eigen::Vector3d d(view[0], view[1], view[2]);
+          const Eigen::Vector3d up = view.size() == 6 ? Eigen::Vector3d(view[3], view[4], view[5]) : fo.view->up;
+          fo.view = SSP::Orthographic_view::looking_along(d, up, fo.view->center);
+        }
+        if(SSP::write_png(quads_png, SSP::render_quad_mesh(rq, fo), &message) != SSP::OK) return fail("--quads-png " + quads_png + ": " + message);
+        written.push_back(quads_png);
+        std::cout << "wrote " << quads_png << "\n";
+      }
     }
     if(!checkerboard_png.empty() || !theta_png.empty() || !layout_png.empty() || !figure_png.empty())
     {

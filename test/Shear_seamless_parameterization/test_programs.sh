@@ -557,7 +557,29 @@ PY
 }
 
 case_quads_writes_a_closed_quad_mesh() {
-  "$P" "$E8" --quiet --quads q.obj --quads-target 400 --json q.json > out.txt || fail "--quads failed: $(cat out.txt)"
+  "$P" "$E8" --quiet --quads q.obj --quads-target 400 --json q.json --quads-png q.png --image-size 300 > out.txt ||
+    fail "--quads failed: $(cat out.txt)"
+  # the picture: a 300 x 300 PNG with dark edge lines and heat-colored quads
+  python3 - q.png <<'PY' || fail "--quads-png: not the picture of a quad mesh"
+import sys, struct, zlib
+d = open(sys.argv[1], 'rb').read()
+assert d[:8] == b'\x89PNG\r\n\x1a\n'
+w, h = struct.unpack('>II', d[16:24]); assert (w, h) == (300, 300), (w, h)
+i, idat = 8, b''
+while i < len(d):
+    n, t = struct.unpack('>I4s', d[i:i + 8]); idat += d[i + 8:i + 8 + n] if t == b'IDAT' else b''; i += 12 + n
+raw = zlib.decompress(idat); stride = 3 * w + 1; rows, prev = [], bytearray(3 * w)
+for r in range(h):  # undo the PNG filters (libpng chooses them per row)
+    f, line = raw[r * stride], bytearray(raw[r * stride + 1:(r + 1) * stride])
+    for k in range(3 * w):
+        a = line[k - 3] if k >= 3 else 0; b = prev[k]; c = prev[k - 3] if k >= 3 else 0
+        p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+        line[k] = (line[k] + [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else (b if pb <= pc else c)][f]) & 255
+    rows.append(line); prev = line
+px = [rows[r][3 * c:3 * c + 3] for r in range(h) for c in range(w)]
+dark = sum(1 for p in px if max(p) < 60); warm = sum(1 for p in px if p[0] > 200 and p[2] < 150)
+assert dark > 500 and warm > 500, (dark, warm)
+PY
   [ "$(json q.json "j['quads']['ok'] and j['quads']['genus'] == 2 and j['quads']['reoptimization_iterations'] > 0 and j['quads']['quality']['faces'] == j['quads']['quads'] > 0")" = True ] ||
     fail "--json: no quads object: $(json q.json "j['quads']")"
   grep -q '^quads .* genus 2, closed, manifold' out.txt || fail "no quads line: $(cat out.txt)"
@@ -588,6 +610,7 @@ case_quads_writes_a_closed_quad_mesh() {
     "$(start_energy out.txt)" "$(start_energy out6.txt)" "$(start_energy out7.txt)" ||
     fail "the re-optimization's energy ignores --shear-weight or --energy: $(start_energy out.txt) $(start_energy out6.txt) $(start_energy out7.txt)"
   refused "$P" "$E8" --quads q3.obj --quad-iterations -1
+  refused "$P" "$E8" --quads-png q3.png
   refused "$P" "$E8" --quads q3.obj --quad-size 0
   refused "$P" "$E8" --quads q3.obj --quads-target x
   refused "$P" "$E8" --quads no/such/dir/q.obj

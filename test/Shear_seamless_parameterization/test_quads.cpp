@@ -20,6 +20,7 @@
 #include <chrono>
 #include <iostream>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <string>
@@ -498,11 +499,12 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
   UV_map uv = corner_uv(m);
   SSP::Parameterization_report pr;
   ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
-  auto run = [&](int rounds, double factor) {
+  auto run = [&](int rounds, double factor, int untangling = 0) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
     go.max_stiffening_rounds = rounds;
     go.stiffening_factor = factor;
+    go.max_untangling_rounds = untangling;
     Mesh quads;
     return SSP::quad_mesh_from_seamless_map(m, uv, quads, go);
   };
@@ -666,6 +668,74 @@ TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
     EXPECT_LT(g->optimization.final_energy, g->optimization.initial_energy);
   }
   EXPECT_NE(smooth.optimization.initial_energy, optimized.optimization.initial_energy);
+  // write_quads_of_seamless_map(): the same chain to an OBJ file, its summary naming the
+  // re-optimization
+  SSP::Quad_mesh_output output;
+  std::string message;
+  const std::string file = ::testing::TempDir() + "ssp_test_quads_eight.obj";
+  SSP::Integer_grid_options go;
+  go.quad_size = h;
+  ASSERT_TRUE(SSP::write_quads_of_seamless_map(m, uv, file, go, output, message)) << message;
+  EXPECT_TRUE(output.grid.optimization.kept);
+  EXPECT_EQ(output.quality.faces, output.extraction.quads);
+  EXPECT_DOUBLE_EQ(output.quality.mean_angle_deviation, optimized_q.mean_angle_deviation);
+  EXPECT_NE(output.summary().find("integers    fixed"), std::string::npos) << output.summary();
+  EXPECT_EQ(std::remove(file.c_str()), 0);
+}
+
+// Integer_grid_options::max_untangling_rounds: on CGAL's holes.off (boundary iso-lines) at 1000
+// quads, one grid size, the rounded map still flips after the stiffening; untangled with its
+// integers fixed it is a flip-free integer-grid map at that size (its cells are not all
+// quads there: quad_mesh_from_seamless_map() goes on to a finer grid); one round is not enough
+TEST(QuadPipeline, UntanglingWithIntegersFixed)
+{
+  Mesh m;
+  read_demo("holes.off", m);
+  SSP::Parameterization_options options;
+  options.boundary_iso_lines = true;
+  UV_map uv = corner_uv(m);
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  SSP::Seamless_space<Mesh> space;
+  ASSERT_EQ(space.build(m, m.property_map<Mesh::Edge_index, bool>("e:on_seam").first,
+                        m.property_map<face_descriptor, double>("f:frame_angle").first,
+                        m.property_map<Mesh::Edge_index, int>("e:matching").first), SSP::OK);
+  auto run = [&](int rounds) {
+    SSP::Integer_grid_options go;
+    go.max_refinements = 0;
+    go.max_untangling_rounds = rounds;
+    UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
+    const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
+    if(g.ok)
+    {
+      // flip-free, and the cones on integer points
+      std::size_t flipped = 0;
+      for(face_descriptor f : m.faces())
+      {
+        const halfedge_descriptor h = m.halfedge(f);
+        flipped += CGAL::orientation(grid[h], grid[m.next(h)], grid[m.next(m.next(h))]) != CGAL::LEFT_TURN;
+      }
+      EXPECT_EQ(flipped, 0u);
+    }
+    m.remove_property_map(grid);
+    return g;
+  };
+  const SSP::Integer_grid_report none = run(0), one = run(1), untangled = run(30);
+  std::cout << "holes at 1000 quads: " << none.flipped_faces << " flipped after the stiffening; untangled in "
+            << untangled.untangling_rounds << " rounds: " << (untangled.ok ? "ok" : untangled.message) << std::endl;
+  EXPECT_FALSE(none.ok);
+  EXPECT_GT(none.flipped_faces, 0u);
+  EXPECT_FALSE(none.untangled);
+  EXPECT_EQ(none.untangling_rounds, 0);
+  EXPECT_FALSE(one.ok);
+  EXPECT_EQ(one.untangling_rounds, 1);
+  ASSERT_TRUE(untangled.ok) << untangled.message;
+  EXPECT_TRUE(untangled.untangled);
+  EXPECT_EQ(untangled.flipped_faces, 0u);
+  EXPECT_GT(untangled.untangling_rounds, 1);
+  EXPECT_LE(untangled.untangling_rounds, 30);
+  EXPECT_EQ(untangled.attempts, 1);
+  EXPECT_EQ(untangled.quad_size, none.quad_size);
 }
 
 } // namespace

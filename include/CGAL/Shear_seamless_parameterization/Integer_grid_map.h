@@ -26,6 +26,8 @@
 #include <iostream>
 #endif
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -123,6 +125,11 @@ public:
   std::vector<C> x;             // result, grid units
   Eigen::VectorXd z_result;     // its unknowns (the space's free unknowns, then the global translation), grid units
   Eigen::SparseMatrix<double, Eigen::RowMajor> fixed_rows;  // the functionals of z_result that were made integers
+  typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
+  std::unique_ptr<Solver> base_solver;   // of H (the same for every h)
+  std::unique_ptr<Solver> stiff_solver;  // of the stiffened H (its pattern analyzed once)
+  Eigen::MatrixXd S_cache;               // F H^-1 F^T (the same for every h)
+  long s_rows[2] = {-1, -1};             // the rows of fixed_rows that give the global translation (affine_problem())
   double uv_area = 0.;
 
   static C quarter_turns(int k)
@@ -198,16 +205,39 @@ public:
     return flipped;
   }
 
-  // the rows of the fixed integers over the space's unknowns (the global translation, fixed
-  // too, taken out), and y = the rounded map's unknowns in the units of the input
-  void affine_problem(double h, Eigen::SparseMatrix<double, Eigen::RowMajor>& R, Eigen::VectorXd& y) const
+  // The fixed integers as rows over the space's unknowns y (units of the input), and y. The
+  // global translation s is not an unknown of the space (it pins one wedge at the origin): it
+  // is eliminated with two rows that are a wedge's (u, v) (a cone's: coefficients (1, 0) and
+  // (0, 1) on s), s = b - (those rows' y part), substituted into the others. Fixing s instead
+  // would fix the pinned wedge, and an untangled triangle there could not widen (eight.off).
+  void affine_problem(double h, Eigen::SparseMatrix<double, Eigen::RowMajor>& R, Eigen::VectorXd& y)
   {
     const Eigen::Index d = Eigen::Index(2 * space.free_count());
-    std::vector<Eigen::Triplet<double>> rt;
+    s_rows[0] = s_rows[1] = -1;
+    std::vector<std::vector<std::pair<Eigen::Index, double>>> rows(std::size_t(fixed_rows.rows()));
+    std::vector<Eigen::Vector2d> on_s(rows.size(), Eigen::Vector2d::Zero());
     for(Eigen::Index i = 0; i < fixed_rows.outerSize(); ++i)
       for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(fixed_rows, i); it; ++it)
-        if(it.col() < d) rt.emplace_back(int(i), int(it.col()), it.value());
-    R.resize(fixed_rows.rows(), d);
+        if(it.col() < d) rows[std::size_t(i)].emplace_back(it.col(), it.value());
+        else on_s[std::size_t(i)][it.col() - d] = it.value();
+    for(std::size_t i = 0; i < rows.size(); ++i)
+      for(int c = 0; c < 2; ++c)
+        if(s_rows[c] < 0 && on_s[i] == Eigen::Vector2d(c == 0 ? 1. : 0., c == 0 ? 0. : 1.)) s_rows[c] = long(i);
+    const bool eliminate = s_rows[0] >= 0 && s_rows[1] >= 0;
+    std::vector<Eigen::Triplet<double>> rt;
+    Eigen::Index out = 0;
+    for(std::size_t i = 0; i < rows.size(); ++i)
+    {
+      if(eliminate && (long(i) == s_rows[0] || long(i) == s_rows[1])) continue;
+      for(const auto& e : rows[i]) rt.emplace_back(int(out), int(e.first), e.second);
+      if(eliminate)  // - on_s (the two rows' y parts): the row with s = b - (y parts)
+        for(int c = 0; c < 2; ++c)
+          if(on_s[i][c] != 0.)
+            for(const auto& e : rows[std::size_t(s_rows[c])]) rt.emplace_back(int(out), int(e.first), -on_s[i][c] * e.second);
+      ++out;
+    }
+    if(!eliminate) s_rows[0] = s_rows[1] = -1;
+    R.resize(out, d);
     R.setFromTriplets(rt.begin(), rt.end());
     y = h * z_result.head(d);
   }
@@ -218,10 +248,17 @@ public:
     const Eigen::Index d = Eigen::Index(2 * space.free_count());
     Eigen::VectorXd z = z_result;
     z.head(d) = y / h;
+    if(s_rows[0] >= 0)  // s from its two rows, at their integers
+      for(int c = 0; c < 2; ++c)
+      {
+        const double b = std::round(fixed_rows.row(Eigen::Index(s_rows[c])).dot(z_result));
+        z[d + c] = 0.;
+        z[d + c] = b - fixed_rows.row(Eigen::Index(s_rows[c])).dot(z);
+      }
     const Eigen::VectorXd g = fixed_rows * z;
     for(Eigen::Index i = 0; i < g.size(); ++i)
       if(!(std::abs(g[i] - std::round(g[i])) <= 1e-6)) return false;
-    const C s(z_result[d], z_result[d + 1]);
+    const C s(z[d], z[d + 1]);
     const Eigen::VectorXd xt = space.T() * y;
     std::vector<C> xn(space.wedge_count());
     for(std::size_t w = 0; w < xn.size(); ++w) xn[w] = C(xt[Eigen::Index(2 * w)], xt[Eigen::Index(2 * w + 1)]) / h + s;
@@ -246,10 +283,46 @@ public:
     if(restricted.subspace().dimension() == 0) return;
     const Seamless_problem<TriangleMesh> problem(tm, restricted);
     Initial_layout_options lo;
+#ifdef CGAL_SSP_QUAD_DEBUG
+    lo.log = [](const std::string& line) { std::cerr << "quantization: " << line << "\n"; };
+    std::cerr << "untangling: " << count_flipped_faces(problem, problem.x(y)) << " flipped (det J), dim " << restricted.subspace().dimension() << "\n";
+#endif
     Initial_layout_statistics st;
     const std::size_t left = internal::untangle<Default_solver_traits>(problem, y, lo, st, nullptr, options.max_untangling_rounds);
     r.untangling_rounds = st.untangling_rounds;
-    if(left != 0 || !accept(y, r.quad_size, r)) return;
+#ifdef CGAL_SSP_QUAD_DEBUG
+    {
+      const Eigen::VectorXd xx = problem.x(y);
+      const Eigen::SparseMatrix<double> TN = space.T() * restricted.subspace().N;
+      const Eigen::SparseMatrix<double, Eigen::RowMajor> TNr(TN);
+      std::size_t fi = 0;
+      for(auto f : faces(tm))
+      {
+        if(problem.jacobian(fi, xx).determinant() <= 1e-6)
+        {
+          std::cerr << "  thin or flipped face " << fi << ":";
+          for(auto hh : halfedges_around_face(halfedge(f, tm), tm))
+          {
+            const std::size_t w = space.wedge(hh);
+            std::cerr << " [v" << target(hh, tm) << " w" << w << " (" << xx[2 * w] / r.quad_size << "," << xx[2 * w + 1] / r.quad_size
+                      << ") free dirs " << TNr.row(Eigen::Index(2 * w)).nonZeros() << "/" << TNr.row(Eigen::Index(2 * w + 1)).nonZeros()
+                      << " deg " << degree(target(hh, tm), tm) << "]";
+          }
+          std::cerr << "\n";
+        }
+        ++fi;
+      }
+    }
+#endif
+    if(left != 0) return;
+    // the untangled map can have triangles so thin that the snapping of extract_quads() flattens
+    // them (eight.off at 200 quads): the barrier energy of the re-optimization widens them
+    if(options.optimization.max_iterations > 0) r.optimization = reoptimize_integer_grid_map(tm, space, R, y, options.optimization);
+#ifdef CGAL_SSP_QUAD_DEBUG
+    std::cerr << "untangled; re-optimization ran " << r.optimization.ran << " it " << r.optimization.iterations << " E "
+              << r.optimization.initial_energy << " -> " << r.optimization.final_energy << " " << r.optimization.stop_reason << "\n";
+#endif
+    if(!accept(y, r.quad_size, r)) return;
     r.untangled = true;
     r.flipped_faces = 0;
     r.ok = true;
@@ -346,7 +419,10 @@ public:
     }
     const Eigen::SparseMatrix<double> At = A.transpose();
     const Eigen::SparseMatrix<double> H = At * L * A;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(H);
+    // H, the constraints and S below do not depend on h: the factorization and S are made once
+    // for all the attempts (and the stiffening's symbolic analysis once)
+    if(!base_solver) base_solver.reset(new Solver(H));
+    const Solver& solver = *base_solver;
     if(solver.info() != Eigen::Success)
     {
       r.message = "the quantization's system could not be factorized";
@@ -608,20 +684,31 @@ public:
     // nf sparse solves), and the open values follow by conditioning on S: fixing one is a
     // rank-1 update of S and g, O(nf^2), no solve over all N unknowns per step.
     const Eigen::SparseMatrix<double> Ft = F.transpose();
-    Eigen::MatrixXd S(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(nf));
-    for(Eigen::Index c0 = 0; c0 < Eigen::Index(nf); c0 += 64)
+    if(S_cache.rows() != Eigen::Index(nf))
     {
-      const Eigen::Index cols = (std::min)(Eigen::Index(64), Eigen::Index(nf) - c0);
-      const Eigen::MatrixXd B = Eigen::MatrixXd(Ft.middleCols(c0, cols));
-      const Eigen::MatrixXd X = solver.solve(B);
-      S.middleCols(c0, cols) = F * X;
+      S_cache.resize(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(nf));
+      for(Eigen::Index c0 = 0; c0 < Eigen::Index(nf); c0 += 64)
+      {
+        const Eigen::Index cols = (std::min)(Eigen::Index(64), Eigen::Index(nf) - c0);
+        const Eigen::MatrixXd B = Eigen::MatrixXd(Ft.middleCols(c0, cols));
+        const Eigen::MatrixXd X = solver.solve(B);
+        S_cache.middleCols(c0, cols) = F * X;
+      }
     }
+    const Eigen::MatrixXd& S = S_cache;
     const Eigen::VectorXd g0 = F * zstar;
     Eigen::VectorXd g = g0;
     // Cones on adjacent vertices (a +1/-1 pair, common in smooth fields) are often rounded to
     // one grid point: their edge collapses, which no stiffening undoes. Then the cone fixed
     // later is rounded to its other neighbour in the coordinate that was the closer call, and
     // the rounding redone (at most 4 passes).
+    std::vector<typename GT::face_descriptor> face_list;  // faces in index order, and the faces of each wedge
+    std::vector<std::vector<std::size_t>> wedge_faces(n);
+    for(auto f : faces(tm))
+    {
+      for(auto hh : CGAL::halfedges_around_face(halfedge(f, tm), tm)) wedge_faces[space.wedge(hh)].push_back(face_list.size());
+      face_list.push_back(f);
+    }
     std::map<std::size_t, int> forced;  // column -> +1/-1: round up/down instead of to the nearest
     std::vector<double> column_g(N, 0.);
     std::vector<long> fix_order(N, -1);
@@ -700,7 +787,7 @@ public:
       }
       const Eigen::SparseMatrix<double> FFt = FF.transpose();
       const Eigen::Map<const Eigen::VectorXd> bF(b.data(), kf);
-      auto solve_with_integers = [&](const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& sol, const Eigen::VectorXd& zs) {
+      auto solve_with_integers = [&](const Solver& sol, const Eigen::VectorXd& zs) {
         Eigen::VectorXd zz = zs;
         if(kf == 0) return zz;
         Eigen::MatrixXd SFF(kf, kf);
@@ -767,27 +854,72 @@ public:
         if(stiffening == 0 && r.flipped_faces > 0 && r.unsatisfiable == 0 && pass < 4)
         {
           // the cones on one grid point first: they are fixed, no stiffening separates them;
-          // stiffen once no cone is moved any more (the collapsed edges between cones)
+          // stiffen once no cone is moved any more. Two cones near a flipped face (at most two
+          // edges apart in the cut mesh: adjacent ones collapse their edge, decimated-max.obj
+          // has a pair with one vertex between them) on one grid point are separated
           std::size_t added = 0;
-          for(auto f : faces(tm))
+          auto separate = [&](vertex_descriptor va, vertex_descriptor vb) {
+            const auto ia = cone_column.find(va), ib = cone_column.find(vb);
+            // the later one of the two cones, its closer call (once: forcing the other
+            // coordinates too when a pair met again made elephant.off at 1000 quads fold more,
+            // 29 -> 99 flipped faces)
+            auto later = [&](std::size_t col) { return (std::max)(fix_order[col], fix_order[col + 1]); };
+            const std::size_t col = later(ia->second) > later(ib->second) ? ia->second : ib->second;
+            const std::size_t pick = std::abs(column_g[col] - std::round(column_g[col])) >
+                                     std::abs(column_g[col + 1] - std::round(column_g[col + 1])) ? col : col + 1;
+            if(forced.count(pick) || forced.count(pick ^ 1)) return;
+            forced[pick] = column_g[pick] >= std::round(column_g[pick]) ? 1 : -1;
+            ++added;
+          };
+          // a flipped face whose corners are all cones (a cluster of three, cactus.off) has its
+          // orientation from the rounding alone: its latest cone goes to its other neighbour
+          // in both coordinates
+          for(std::size_t fi : flipped)
           {
-            const auto h0 = halfedge(f, tm);
-            for(auto hh : {h0, next(h0, tm), next(next(h0, tm), tm)})
+            vertex_descriptor latest;
+            long latest_order = -1;
+            int cone_corners = 0;
+            for(auto hh : CGAL::halfedges_around_face(halfedge(face_list[fi], tm), tm))
             {
-              const auto va = source(hh, tm), vb = target(hh, tm);
-              if(x[space.wedge(prev(hh, tm))] != x[space.wedge(hh)]) continue;
-              const auto ia = cone_column.find(va), ib = cone_column.find(vb);
-              if(ia == cone_column.end() || ib == cone_column.end()) continue;
-              // the later one of the two cones, its closer call
-              auto later = [&](std::size_t col) { return (std::max)(fix_order[col], fix_order[col + 1]); };
-              const std::size_t col = later(ia->second) > later(ib->second) ? ia->second : ib->second;
-              const std::size_t pick = std::abs(column_g[col] - std::round(column_g[col])) >
-                                       std::abs(column_g[col + 1] - std::round(column_g[col + 1])) ? col : col + 1;
-              if(forced.count(pick) || forced.count(pick ^ 1)) continue;
-              forced[pick] = column_g[pick] >= std::round(column_g[pick]) ? 1 : -1;
-              ++added;
+              const auto it = cone_column.find(target(hh, tm));
+              if(it == cone_column.end()) continue;
+              ++cone_corners;
+              const long order = (std::max)(fix_order[it->second], fix_order[it->second + 1]);
+              if(!forced.count(it->second) && !forced.count(it->second + 1) && order > latest_order)
+              {
+                latest_order = order;
+                latest = target(hh, tm);
+              }
             }
+            if(cone_corners < 3 || latest_order < 0) continue;
+            const std::size_t col = cone_column[latest];
+            for(std::size_t c : {col, col + 1}) forced[c] = column_g[c] >= std::round(column_g[c]) ? 1 : -1;
+            ++added;
           }
+          for(std::size_t fi : flipped)
+            for(auto hh : CGAL::halfedges_around_face(halfedge(face_list[fi], tm), tm))
+            {
+              const auto va = target(hh, tm);
+              if(!cone_column.count(va)) continue;
+              const std::size_t wa = space.wedge(hh);
+              std::vector<std::size_t> frontier(1, wa), seen(1, wa);
+              for(int depth = 0; depth < 2; ++depth)
+              {
+                std::vector<std::size_t> next_frontier;
+                for(std::size_t w : frontier)
+                  for(std::size_t f2 : wedge_faces[w])
+                    for(auto h2 : CGAL::halfedges_around_face(halfedge(face_list[f2], tm), tm))
+                    {
+                      const std::size_t w2 = space.wedge(h2);
+                      if(std::find(seen.begin(), seen.end(), w2) != seen.end()) continue;
+                      seen.push_back(w2);
+                      next_frontier.push_back(w2);
+                      const auto vb = target(h2, tm);
+                      if(vb != va && x[w2] == x[wa] && cone_column.count(vb)) separate(va, vb);
+                    }
+                frontier.swap(next_frontier);
+              }
+            }
           if(added > 0) { retry = true; break; }
         }
         if(r.flipped_faces < best_flipped) { best_flipped = r.flipped_faces; best_z = z; best_round = stiffening; }
@@ -802,7 +934,13 @@ public:
         for(std::size_t f : flipped) face_weight[f] *= options.stiffening_factor;
         L = laplacian();
         const Eigen::SparseMatrix<double> Hs = At * L * A;
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> stiff(Hs);
+        if(!stiff_solver)
+        {
+          stiff_solver.reset(new Solver());
+          stiff_solver->analyzePattern(Hs);
+        }
+        Solver& stiff = *stiff_solver;
+        stiff.factorize(Hs);
         if(stiff.info() != Eigen::Success) break;
         z = solve_with_integers(stiff, stiff.solve(At * (L * xs)));
       }
@@ -829,6 +967,97 @@ public:
 
 } // namespace internal
 
+namespace internal {
+
+// compute_integer_grid_map(), with `accept(message)` called on each map written to `out` (the
+// extraction of its quads, for quad_mesh_from_seamless_map()): a map it refuses is replaced by
+// the rounded map if the re-optimized one was written, then retried on a finer grid
+template <class TriangleMesh, class CornerUVMap, class OutUVMap, class Accept>
+Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seamless_space<TriangleMesh>& space,
+                                             CornerUVMap uv, OutUVMap out, const Integer_grid_options& options, Accept accept)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  Integer_grid_quantizer<TriangleMesh, CornerUVMap> q(tm, space, uv, options);
+  Integer_grid_report r;
+  std::string message;
+  if(!q.read_input(message))
+  {
+    r.message = message;
+    return r;
+  }
+  double h = options.quad_size;
+  if(!(h > 0)) h = std::sqrt(std::abs(q.uv_area) / double((std::max)(std::size_t(1), options.target_quads)));
+  if(!(h > 0) || !std::isfinite(h))
+  {
+    r.message = "the quad size is not positive";
+    return r;
+  }
+  auto write = [&]() {
+    for(auto hh : halfedges(tm))
+    {
+      if(is_border(hh, tm)) continue;
+      typedef typename boost::property_traits<OutUVMap>::value_type Point_2;
+      const auto c = q.x[space.wedge(hh)];
+      put(out, hh, Point_2(c.real(), c.imag()));
+    }
+  };
+  // a valid map: re-optimized, written and offered to accept(), then the rounded map if the
+  // re-optimized one is refused (its cells may not make a polygon mesh where the rounded map's
+  // do: holes.off at 1000 quads, a cell with a repeated vertex)
+  auto finish = [&](Integer_grid_report& rr) {
+    const std::vector<std::complex<double>> rounded = q.x;
+    if(options.optimization.max_iterations > 0) q.reoptimize(rr);
+    write();
+    if(accept(rr.message)) return true;
+    if(rr.optimization.kept)
+    {
+      q.x = rounded;
+      rr.optimization.kept = false;
+      write();
+      if(accept(rr.message)) return true;
+    }
+    rr.ok = false;
+    return false;
+  };
+  // flips, roundings that leave a dependent constraint non-integral and maps whose cells are
+  // refused are retried on a finer grid; if every grid fails, the attempt with the fewest
+  // flipped faces is untangled (untangling first, at the coarse grids, gave maps whose cells
+  // were refused more often than the refinement did: camelhead, fertility, holes)
+  struct Attempt { Integer_grid_report report; Eigen::VectorXd z; Eigen::SparseMatrix<double, Eigen::RowMajor> rows; };
+  std::optional<Attempt> fewest_flips;
+  bool done = false;
+  for(int attempt = 0; attempt <= (std::max)(0, options.max_refinements) && !done; ++attempt, h *= options.refinement_factor)
+  {
+    r = q.run(h);
+    r.attempts = attempt + 1;
+    if(r.ok) done = finish(r);
+    else if(r.unsatisfiable == 0 && r.flipped_faces > 0 &&
+            (!fewest_flips || r.flipped_faces < fewest_flips->report.flipped_faces))
+      fewest_flips = Attempt{r, q.z_result, q.fixed_rows};
+  }
+  if(!done && fewest_flips && options.max_untangling_rounds > 0)
+  {
+    const int attempts = r.attempts;
+    const Integer_grid_report last = r;
+    r = fewest_flips->report;
+    r.attempts = attempts;
+    q.z_result = fewest_flips->z;
+    q.fixed_rows = fewest_flips->rows;
+    q.untangle(r);
+    if(r.ok) done = finish(r);
+    if(!done && !r.untangled)
+    {
+      const int rounds = r.untangling_rounds;
+      r = last;  // report the finest grid's failure
+      r.untangling_rounds = rounds;
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+} // namespace internal
+
 /// \ingroup PkgShearSeamlessParameterizationQuads
 /// turns a seamless map into an integer-grid map for quad size `h` (quantization, the step
 /// between the pipeline and `extract_quads()`): the map is scaled by `1 / h` and the integer
@@ -842,12 +1071,15 @@ public:
 /// energy of the difference; one Cholesky factorization, the problem reduced to the
 /// unknowns' values and conditioned on each rounding, a rank-1 update), after mixed-integer
 /// quadrangulation \cgalCite{bommes2009mixed}. A global translation is free. Two cones on
-/// adjacent vertices rounded to one grid point are separated (the later one rounded to its
-/// other neighbour); a map that flips triangles is stiffened (the flipped faces' weight
-/// raised, `Integer_grid_options::max_stiffening_rounds`). The rounded map is checked for
-/// flipped triangles (exact orientation, after the snapping of `extract_quads()`); if it
-/// flips or a constraint could not be made integral, the quantization is redone with a
-/// finer grid (`Integer_grid_options::refinement_factor`), and if it still fails the report
+/// nearby vertices (at most two edges apart) rounded to one grid point are separated (the
+/// later one rounded to its other neighbour); a map that flips triangles is stiffened (the
+/// flipped faces' weight raised, `Integer_grid_options::max_stiffening_rounds`) and, if it still
+/// flips, untangled with the integers fixed (`Integer_grid_options::max_untangling_rounds`). The
+/// map is checked for flipped triangles (exact orientation, after the snapping of
+/// `extract_quads()`); if it flips or a constraint could not be made integral, the quantization
+/// is redone with a finer grid (`Integer_grid_options::refinement_factor`), and if it still
+/// fails the report says so and `out` is not written. A valid map is then re-optimized with its
+/// integers fixed (`Integer_grid_options::optimization`, `reoptimize_integer_grid_map()`).
 /// says so and `out` is not written.
 /// \tparam TriangleMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
@@ -866,47 +1098,15 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
                                              CornerUVMap uv, OutUVMap out,
                                              const Integer_grid_options& options = Integer_grid_options())
 {
-  const auto t0 = std::chrono::steady_clock::now();
-  internal::Integer_grid_quantizer<TriangleMesh, CornerUVMap> q(tm, space, uv, options);
-  Integer_grid_report r;
-  std::string message;
-  if(!q.read_input(message))
-  {
-    r.message = message;
-    return r;
-  }
-  double h = options.quad_size;
-  if(!(h > 0)) h = std::sqrt(std::abs(q.uv_area) / double((std::max)(std::size_t(1), options.target_quads)));
-  if(!(h > 0) || !std::isfinite(h))
-  {
-    r.message = "the quad size is not positive";
-    return r;
-  }
-  for(int attempt = 0; attempt <= (std::max)(0, options.max_refinements); ++attempt)
-  {
-    r = q.run(h);
-    if(!r.ok && r.unsatisfiable == 0 && r.flipped_faces > 0 && options.max_untangling_rounds > 0) q.untangle(r);
-    r.attempts = attempt + 1;
-    if(r.ok) break;  // flips, and roundings that leave a dependent constraint non-integral, are retried on a finer grid
-    h *= options.refinement_factor;
-  }
-  if(r.ok && options.optimization.max_iterations > 0) q.reoptimize(r);
-  if(r.ok)
-    for(auto hh : halfedges(tm))
-    {
-      if(is_border(hh, tm)) continue;
-      typedef typename boost::property_traits<OutUVMap>::value_type Point_2;
-      const auto c = q.x[space.wedge(hh)];
-      put(out, hh, Point_2(c.real(), c.imag()));
-    }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  return internal::compute_integer_grid_map(tm, space, uv, out, options, [](std::string&) { return true; });
 }
 
 /// \ingroup PkgShearSeamlessParameterizationQuads
 /// the quad mesh of a seamless map computed by `parameterize()`: rebuilds its seamless space
 /// from the property maps the pipeline leaves on the mesh (`"e:on_seam"`, `"f:frame_angle"`,
-/// `"e:matching"`), runs `compute_integer_grid_map()` and then `extract_quads()`.
+/// `"e:matching"`), runs `compute_integer_grid_map()` and `extract_quads()` on each map it
+/// writes: a map whose cells do not make a polygon mesh is replaced by the rounded map (if it
+/// was re-optimized) and then retried on a finer grid, as a map that flips is.
 /// \tparam SurfaceMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
 /// \tparam Point_3 the point type of the quad mesh
@@ -940,18 +1140,12 @@ Integer_grid_report quad_mesh_from_seamless_map(const SurfaceMesh& tm, CornerUVM
     else
     {
       auto grid = get(CGAL::dynamic_halfedge_property_t<typename boost::property_traits<CornerUVMap>::value_type>(), tm);
-      r = compute_integer_grid_map(tm, space, uv, grid, options);
-      if(r.ok)
-      {
-        const auto t0 = std::chrono::steady_clock::now();
+      // the extraction is part of each attempt: a map whose cells are refused is retried
+      r = internal::compute_integer_grid_map(tm, space, uv, grid, options, [&](std::string& message) {
         qr = extract_quads(tm, grid, quads);
-        r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if(!qr.ok())
-        {
-          r.ok = false;
-          r.message = "quad extraction: " + qr.message;
-        }
-      }
+        if(!qr.ok()) message = "quad extraction: " + qr.message;
+        return qr.ok();
+      });
     }
   }
   if(!r.message.empty() && qr.ok() && qr.vertices == 0)
@@ -985,7 +1179,7 @@ struct Quad_mesh_output
         << (grid.optimization.kept ? "" : " (not kept: the rounded map is written)") << ", " << grid.optimization.seconds << " s\n";
     else
       s << "integers    the rounded map, not re-optimized\n";
-    if(extraction.quads > 0)
+    if(extraction.quads > 0 && extraction.ok())
       s << "quality     mean |angle - 90| " << quality.mean_angle_deviation << " deg, within 10 deg "
         << quality.fraction_within_10_degrees << ", scaled Jacobian mean " << quality.mean_scaled_jacobian << " min "
         << quality.min_scaled_jacobian << ", edge length spread " << quality.edge_length_deviation << "\n";

@@ -16,6 +16,7 @@
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_subspace.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Newton_visitor.h>
 #include <CGAL/Shear_seamless_parameterization/Parameterization_options.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
@@ -84,14 +85,28 @@ Integer_grid_optimization_report minimize_on_affine_subspace(const Seamless_prob
   Subspace_problem<Seamless_objective<TriangleMesh, Energy>> on_subspace(objective, subspace);
   Newton_options newton = Parameterization_options().newton;
   newton.max_iterations = max_iterations;
-  Newton_optimizer<Energy, Default_solver_traits> optimizer(newton);
   Eigen::VectorXd z = subspace.z(y);
+  r.initial_energy = on_subspace.energy(z);
+  // A start near the barrier (an untangled map: one triangle of det J ~ 1e-13, E ~ 1e26) is
+  // dominated by that triangle: the relative energy test would stop Newton while the triangle
+  // widens. First iterations without it until the energy is of the order of the minimum's
+  // (the energies are normalized by the area: 4 for an isometry, 2 for MIPS).
+  if(std::isfinite(r.initial_energy) && r.initial_energy > 1e3)
+  {
+    Newton_options barrier = newton;
+    barrier.energy_tolerance = 0.;
+    Newton_optimizer<Energy, Default_solver_traits> widening(barrier);
+    const Newton_report wr = widening.minimize(on_subspace, z, Newton_timing_visitor([](const Newton_iteration& it) { return it.energy > 1e2; }));
+    if(wr.code != OK) return r;
+    r.iterations += wr.iterations;
+    newton.max_iterations = (std::max)(0, max_iterations - wr.iterations);
+  }
+  Newton_optimizer<Energy, Default_solver_traits> optimizer(newton);
   const Newton_report nr = optimizer.minimize(on_subspace, z);
-  r.iterations = nr.iterations;
-  r.initial_energy = nr.initial_energy;
+  r.iterations += nr.iterations;
   r.final_energy = nr.final_energy;
   r.stop_reason = nr.stop_reason;
-  r.ran = nr.code == OK && std::isfinite(nr.final_energy) && nr.final_energy <= nr.initial_energy;
+  r.ran = nr.code == OK && std::isfinite(nr.final_energy) && nr.final_energy <= r.initial_energy;
   if(r.ran) y = subspace.y(z);
   return r;
 }

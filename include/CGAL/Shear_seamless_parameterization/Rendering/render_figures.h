@@ -312,19 +312,30 @@ inline Rgb_image render_color_bar(int width, int height, double top, const std::
   return bar;
 }
 
+namespace internal {
+
+// the per-face values m.theta in heat colors (0 to o.theta_max), shaded, with a color bar
+// titled `title` on the right
+inline Rgb_image render_face_heat_map(const Render_mesh& m, const Figure_options& o, const std::string& title)
+{
+  const int bar_width = (std::max)(o.width / 6, 60);
+  Rgb_image out(o.width, o.height, o.background);
+  // the surface straight into the output (no full-size temporary), the bar pasted
+  render_surface(
+      out, 0, 0, m, o, o.width - bar_width, o.height,
+      [&](int f, const Eigen::Vector3d&) { return heat_color(m.theta[std::size_t(f)] / o.theta_max); }, false);
+  out.paste(render_color_bar(bar_width, o.height, o.theta_max, title, o.background), o.width - bar_width, 0);
+  return out;
+}
+
+} // namespace internal
+
 /// \ingroup PkgShearSeamlessParameterizationRendering
 /// renders the shear distortion theta per face (degrees, heat colors from 0 to
 /// `o.theta_max`, clamped), shaded, with a color bar on the right
 inline Rgb_image render_theta_map(const Render_mesh& m, const Figure_options& o = Figure_options())
 {
-  const int bar_width = (std::max)(o.width / 6, 60);
-  Rgb_image out(o.width, o.height, o.background);
-  // the surface straight into the output (no full-size temporary), the bar pasted
-  internal::render_surface(
-      out, 0, 0, m, o, o.width - bar_width, o.height,
-      [&](int f, const Eigen::Vector3d&) { return heat_color(m.theta[std::size_t(f)] / o.theta_max); }, false);
-  out.paste(render_color_bar(bar_width, o.height, o.theta_max, "THETA", o.background), o.width - bar_width, 0);
-  return out;
+  return internal::render_face_heat_map(m, o, "THETA");
 }
 
 /// \ingroup PkgShearSeamlessParameterizationRendering
