@@ -316,7 +316,8 @@ public:
 #endif
     if(left != 0) return;
     // the untangled map can have triangles so thin that the snapping of extract_quads() flattens
-    // them (eight.off at 200 quads): the barrier energy of the re-optimization widens them
+    // them: the barrier energy of the re-optimization widens those whose corners can move (not
+    // a triangle between two fixed cones on one grid point: eight.off at 200 quads)
     if(options.optimization.max_iterations > 0) r.optimization = reoptimize_integer_grid_map(tm, space, R, y, options.optimization);
 #ifdef CGAL_SSP_QUAD_DEBUG
     std::cerr << "untangled; re-optimization ran " << r.optimization.ran << " it " << r.optimization.iterations << " E "
