@@ -361,6 +361,14 @@ TEST(QuadQuality, KnownValues)
   }
 }
 
+// the seamless space of a parameterize() run, from the maps it leaves on the mesh
+SSP::Error_code space_of_run(const Mesh& m, SSP::Seamless_space<Mesh>& space)
+{
+  return space.build(m, m.property_map<Mesh::Edge_index, bool>("e:on_seam").first,
+                     m.property_map<face_descriptor, double>("f:frame_angle").first,
+                     m.property_map<Mesh::Edge_index, int>("e:matching").first);
+}
+
 // parameterize() -> compute_integer_grid_map() -> extract_quads(), with the checks of every
 // extraction and the cones of the run ("v:cone_index": valence 4 - index)
 struct Chain
@@ -394,9 +402,7 @@ void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c,
   {
     Mesh tmp;
     SSP::Seamless_space<Mesh> space;
-    ASSERT_EQ(space.build(m, m.property_map<Mesh::Edge_index, bool>("e:on_seam").first,
-                          m.property_map<face_descriptor, double>("f:frame_angle").first,
-                          m.property_map<Mesh::Edge_index, int>("e:matching").first), SSP::OK);
+    ASSERT_EQ(space_of_run(m, space), SSP::OK);
     SSP::Integer_grid_options again = go;
     again.quad_size = c.grid.quad_size;
     again.max_refinements = 0;
@@ -475,6 +481,17 @@ void read_demo(const std::string& name, Mesh& m)
     << msg;
 }
 
+// CGAL's demo mesh `name` read into `m` and parameterized with `options` (`pr.code` says
+// whether it worked); returns the map ("h:uv")
+UV_map parameterize_demo(const std::string& name, const SSP::Parameterization_options& options, Mesh& m,
+                         SSP::Parameterization_report& pr)
+{
+  read_demo(name, m);
+  UV_map uv = corner_uv(m);
+  pr.code = SSP::parameterize(m, uv, options, &pr);
+  return uv;
+}
+
 TEST(QuadPipeline, DemoElephantClosedGenusThree)
 {
   Mesh m;
@@ -494,11 +511,9 @@ TEST(QuadPipeline, DemoElephantClosedGenusThree)
 TEST(QuadPipeline, StiffeningRoundsAndFactor)
 {
   Mesh m;
-  read_demo("elephant.off", m);
-  SSP::Parameterization_options options;
-  UV_map uv = corner_uv(m);
   SSP::Parameterization_report pr;
-  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  UV_map uv = parameterize_demo("elephant.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
   auto run = [&](int rounds, double factor, int untangling = 0) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
@@ -531,12 +546,11 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
   for(bool on : {false, true})
   {
     Mesh m;
-    read_demo("holes.off", m);
     SSP::Parameterization_options options;
     options.boundary_iso_lines = on;
-    UV_map uv = corner_uv(m);
     SSP::Parameterization_report pr;
-    ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+    UV_map uv = parameterize_demo("holes.off", options, m, pr);
+    ASSERT_EQ(pr.code, SSP::OK) << pr.message;
     EXPECT_EQ(pr.flipped_faces, 0u);
     std::size_t boundary = 0, aligned = 0;
     for(halfedge_descriptor h : m.halfedges())
@@ -608,11 +622,9 @@ TEST(QuadPipeline, AffineSubspaceKeepsTheFixedValues)
 TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
 {
   Mesh m;
-  read_demo("eight.off", m);
-  SSP::Parameterization_options options;
-  UV_map uv = corner_uv(m);
   SSP::Parameterization_report pr;
-  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  UV_map uv = parameterize_demo("eight.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
   double h = 0.;
   auto run = [&](int iterations, double shear_weight, SSP::Regularizer regularizer, SSP::Quad_quality_statistics* quality) {
     SSP::Integer_grid_options go;
@@ -690,16 +702,13 @@ TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
 TEST(QuadPipeline, UntanglingWithIntegersFixed)
 {
   Mesh m;
-  read_demo("holes.off", m);
   SSP::Parameterization_options options;
   options.boundary_iso_lines = true;
-  UV_map uv = corner_uv(m);
   SSP::Parameterization_report pr;
-  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  UV_map uv = parameterize_demo("holes.off", options, m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
   SSP::Seamless_space<Mesh> space;
-  ASSERT_EQ(space.build(m, m.property_map<Mesh::Edge_index, bool>("e:on_seam").first,
-                        m.property_map<face_descriptor, double>("f:frame_angle").first,
-                        m.property_map<Mesh::Edge_index, int>("e:matching").first), SSP::OK);
+  ASSERT_EQ(space_of_run(m, space), SSP::OK);
   auto run = [&](int rounds) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;

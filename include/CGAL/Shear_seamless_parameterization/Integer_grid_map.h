@@ -5,6 +5,7 @@
 #ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTEGER_GRID_MAP_H
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTEGER_GRID_MAP_H
 
+#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_optimization.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
@@ -209,7 +210,7 @@ public:
   // global translation s is not an unknown of the space (it pins one wedge at the origin): it
   // is eliminated with two rows that are a wedge's (u, v) (a cone's: coefficients (1, 0) and
   // (0, 1) on s), s = b - (those rows' y part), substituted into the others. Fixing s instead
-  // would fix the pinned wedge, and an untangled triangle there could not widen (eight.off).
+  // would fix the pinned wedge: one vertex the re-optimization and the untangling could not move.
   void affine_problem(double h, Eigen::SparseMatrix<double, Eigen::RowMajor>& R, Eigen::VectorXd& y)
   {
     const Eigen::Index d = Eigen::Index(2 * space.free_count());
@@ -324,6 +325,7 @@ public:
               << r.optimization.initial_energy << " -> " << r.optimization.final_energy << " " << r.optimization.stop_reason << "\n";
 #endif
     if(!accept(y, r.quad_size, r)) return;
+    r.optimization.kept = r.optimization.ran;  // finish() does not run it again
     r.untangled = true;
     r.flipped_faces = 0;
     r.ok = true;
@@ -1006,11 +1008,12 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
   // re-optimized one is refused (its cells may not make a polygon mesh where the rounded map's
   // do: holes.off at 1000 quads, a cell with a repeated vertex)
   auto finish = [&](Integer_grid_report& rr) {
+    // (an untangled map was re-optimized by untangle(), and there is no rounded map to go back to)
     const std::vector<std::complex<double>> rounded = q.x;
-    if(options.optimization.max_iterations > 0) q.reoptimize(rr);
+    if(options.optimization.max_iterations > 0 && !rr.untangled) q.reoptimize(rr);
     write();
     if(accept(rr.message)) return true;
-    if(rr.optimization.kept)
+    if(rr.optimization.kept && !rr.untangled)
     {
       q.x = rounded;
       rr.optimization.kept = false;

@@ -12,7 +12,6 @@
 // this step gives back what the rounding cost in shear and distortion.
 
 #include <CGAL/Shear_seamless_parameterization/Feature_iso_lines.h>
-#include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_subspace.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
@@ -26,6 +25,7 @@
 
 #include <Eigen/Sparse>
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <vector>
