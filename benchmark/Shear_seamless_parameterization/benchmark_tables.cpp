@@ -11,8 +11,10 @@
 //                    [--pictures DIR] [--image-size N]
 //                    [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
 //                    [--energy-tolerance T] [--gradient-tolerance T] [--free-scale] [--history]
+//                    [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]
 // (the projection, growth, tolerances and --free-scale set Newton_options, for before/after
-// runs of the optimizer; --history prints every Newton iteration)
+// runs of the optimizer; --cg-preconditioner sets the preconditioner's projection of all problems,
+// scale invariant or not; --history prints every Newton iteration)
 //
 // Default: every manifold mesh of ../shared/data/meshes with at most 40,000 faces (--large: all).
 
@@ -173,6 +175,17 @@ int main(int argc, char** argv)
       else if(v == "pcg") newton.projection = SSP::Hessian_projection::Preconditioned_exact;
       else { std::cerr << "error: unknown projection " << v << "\n"; return EXIT_FAILURE; }
     }
+    else if(a == "--cg-preconditioner")
+    {
+      // both the preconditioner of scale-invariant problems and of the others
+      const std::string v = value();
+      if(v == "clamp") newton.cg_preconditioner = SSP::Hessian_projection::Clamp;
+      else if(v == "absolute") newton.cg_preconditioner = SSP::Hessian_projection::Absolute;
+      else if(v == "adaptive") newton.cg_preconditioner = SSP::Hessian_projection::Adaptive;
+      else { std::cerr << "error: unknown preconditioner " << v << " (clamp, absolute or adaptive)\n"; return EXIT_FAILURE; }
+      newton.scale_invariant_cg_preconditioner = newton.cg_preconditioner;
+    }
+    else if(a == "--injective-fraction") newton.injective_step_fraction = std::atof(value().c_str());
     else if(a == "--history") history = true;
     else if(a == "--free-scale") newton.fix_scale = false;
     else if(a == "--max-step-growth") newton.max_step_growth = std::atof(value().c_str());
@@ -195,7 +208,8 @@ int main(int argc, char** argv)
       std::cout << "usage: benchmark_tables [MESH ...] [--large] [--max-faces N] [--configs iso,iso+shear,mips,mips+shear,smooth+shear]\n"
                    "                        [--max-iterations N] [--markdown F.md] [--json F.json] [--csv F.csv] [--pictures DIR] [--image-size N]\n"
                    "                        [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G] [--energy-tolerance T]\n"
-                   "                        [--gradient-tolerance T] [--free-scale] [--history]\n";
+                   "                        [--gradient-tolerance T] [--free-scale] [--history]\n"
+                   "                        [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]\n";
       return EXIT_SUCCESS;
     }
     else meshes.push_back(a);

@@ -883,6 +883,9 @@ TEST(Newton_convergence, fix_scale_pins_the_largest_unknown_of_a_scale_invariant
     SSP::Newton_options o = SSP::Parameterization_options().newton;
     o.max_iterations = 30;
     o.fix_scale = fix;
+    // the clamped preconditioner, with which fixing the scale was measured (on this torus the
+    // absolute one needs 19 iterations with the scale fixed, 16 without)
+    o.scale_invariant_cg_preconditioner = SSP::Hessian_projection::Clamp;
     SSP::Newton_optimizer<Energy> newton(o);
     y = y0;
     return newton.minimize(problem, SSP::internal::pipeline_energy(r, 10.), y);
@@ -906,6 +909,77 @@ TEST(Newton_convergence, fix_scale_pins_the_largest_unknown_of_a_scale_invariant
   for(const SSP::Newton_iteration& it : fixed.history) exact = exact || it.exact_hessian;
   EXPECT_TRUE(exact);
   EXPECT_LE(fixed.iterations, free.iterations);
+}
+
+// Newton_options::cg_preconditioner and scale_invariant_cg_preconditioner: with
+// Preconditioned_exact the factorized matrix is projected by the first for a problem that is not
+// scale invariant (iso + shear: Clamp by default) and by the second for one that is (MIPS +
+// shear: Absolute by default); each option changes the run of its kind of problem only, and
+// every run ends at a minimum with no flipped face.
+TEST(Newton_convergence, cg_preconditioner_by_scale_invariance)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  Convergence_start s;
+  ASSERT_TRUE(s.build_torus());
+  const SSP::Seamless_problem<Convergence_mesh>& problem = *s.problem;
+  auto run = [&](SSP::Regularizer r, SSP::Hessian_projection plain, SSP::Hessian_projection invariant) {
+    SSP::Newton_options o = SSP::Parameterization_options().newton;
+    EXPECT_EQ(o.projection, SSP::Hessian_projection::Preconditioned_exact);
+    o.max_iterations = 40;
+    o.cg_preconditioner = plain;
+    o.scale_invariant_cg_preconditioner = invariant;
+    SSP::Newton_optimizer<Energy> newton(o);
+    Eigen::VectorXd y = s.y0;
+    SSP::Newton_report report = newton.minimize(problem, SSP::internal::pipeline_energy(r, 10.), y);
+    EXPECT_EQ(report.code, SSP::OK);
+    EXPECT_NE(report.stop, SSP::Newton_stop::Iteration_limit);
+    EXPECT_EQ(SSP::count_flipped_faces(problem, problem.x(y)), 0u);
+    return report;
+  };
+  typedef SSP::Hessian_projection P;
+  const SSP::Newton_options defaults;
+  EXPECT_EQ(defaults.cg_preconditioner, P::Clamp);
+  EXPECT_EQ(defaults.scale_invariant_cg_preconditioner, P::Absolute);
+  auto same_run = [](const SSP::Newton_report& a, const SSP::Newton_report& b) {
+    if(a.history.size() != b.history.size()) return false;
+    for(std::size_t k = 0; k < a.history.size(); ++k)
+      if(a.history[k].energy != b.history[k].energy) return false;
+    return true;
+  };
+  auto all_absolute = [](const SSP::Newton_report& r, bool value) {
+    for(const SSP::Newton_iteration& it : r.history)
+      if(it.absolute_projection != value) return false;
+    return true;
+  };
+  const auto SD = SSP::Regularizer::Symmetric_Dirichlet, MIPS = SSP::Regularizer::MIPS;
+  // iso + shear: cg_preconditioner decides, scale_invariant_cg_preconditioner does not
+  const SSP::Newton_report iso_default = run(SD, P::Clamp, P::Absolute);
+  const SSP::Newton_report iso_absolute = run(SD, P::Absolute, P::Absolute);
+  const SSP::Newton_report iso_other = run(SD, P::Clamp, P::Clamp);
+  EXPECT_TRUE(all_absolute(iso_default, false));
+  EXPECT_TRUE(all_absolute(iso_absolute, true));
+  EXPECT_FALSE(same_run(iso_default, iso_absolute));
+  EXPECT_TRUE(same_run(iso_default, iso_other));
+  EXPECT_NEAR(iso_absolute.final_energy, iso_default.final_energy, 1e-6 * iso_default.final_energy);
+  // MIPS + shear: the other way round
+  const SSP::Newton_report mips_default = run(MIPS, P::Clamp, P::Absolute);
+  const SSP::Newton_report mips_clamp = run(MIPS, P::Clamp, P::Clamp);
+  const SSP::Newton_report mips_other = run(MIPS, P::Absolute, P::Absolute);
+  const SSP::Newton_report mips_adaptive = run(MIPS, P::Clamp, P::Adaptive);
+  EXPECT_TRUE(all_absolute(mips_default, true));
+  EXPECT_TRUE(all_absolute(mips_clamp, false));
+  EXPECT_FALSE(same_run(mips_default, mips_clamp));
+  EXPECT_TRUE(same_run(mips_default, mips_other));
+  // Adaptive starts with absolute values and switches to clamping once the model is good
+  ASSERT_FALSE(mips_adaptive.history.empty());
+  EXPECT_TRUE(mips_adaptive.history.front().absolute_projection);
+  EXPECT_FALSE(all_absolute(mips_adaptive, true));
+  for(const SSP::Newton_report* r : {&mips_clamp, &mips_adaptive})
+    EXPECT_NEAR(r->final_energy, mips_default.final_energy, 1e-3 * mips_default.final_energy);
+  std::cout << "torus: iso + shear " << iso_default.iterations << " iterations (absolute " << iso_absolute.iterations
+            << "); MIPS + shear " << mips_default.iterations << " (clamp " << mips_clamp.iterations << ", adaptive "
+            << mips_adaptive.iterations << "); E " << mips_default.final_energy << " " << mips_clamp.final_energy << " "
+            << mips_adaptive.final_energy << "\n";
 }
 
 // Hessian_projection::Preconditioned_exact and its two options: with 0 CG iterations it is

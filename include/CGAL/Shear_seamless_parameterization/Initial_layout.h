@@ -36,7 +36,10 @@ struct Initial_layout_options
   int newton_steps_per_round = 4;   ///< Newton iterations per value of epsilon
   double lambda = 0.5;              ///< area weight of the untangling energy
   int local_untangling_rings = 4;   ///< rings around flipped faces moved by the local untangling first (0: global only)
-  int max_local_untangling_rounds = 5;  ///< rounds of each local attempt
+  /// rounds of each local attempt; it also ends after two rounds that leave as many faces
+  /// flipped as before them (boot.obj: one face stayed flipped through 5 rounds, 1.1 s, and the
+  /// next stiffening round freed it)
+  int max_local_untangling_rounds = 5;
   /// with more faces than this flipped after the stiffening rounds, no untangling is tried
   /// (`ERROR_FLIPPED_FACES` at once): the pipeline's first attempt with feature iso-lines gives
   /// up early on a layout that is tangled everywhere (it then releases iso-lines)
@@ -199,7 +202,10 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
     return count_flipped_faces(problem, problem.x(restricted ? subspace.y(z) : y)) > 0;
   });
   double e_prev = -1.;
-  for(int round = 1; round <= max_rounds && flipped > 0; ++round)
+  // the local attempt ends after two rounds without fewer flipped faces (the stiffening goes on)
+  std::size_t fewest = flipped;
+  int stalled = 0;
+  for(int round = 1; round <= max_rounds && flipped > 0 && !(active != nullptr && stalled >= 2); ++round)
   {
     const auto t0 = std::chrono::steady_clock::now();
     objective.set_energy(Energy({1.}, Untangling_energy(eps, options.lambda)));
@@ -216,6 +222,8 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
     if(active != nullptr) ++st.local_untangling_rounds;
     x = problem.x(y);
     flipped = count_flipped_faces(problem, x);
+    if(flipped < fewest) { fewest = flipped; stalled = 0; }
+    else ++stalled;
     d_min = min_det(x);
     // epsilon update of Garanzha et al.: chi(d_min, eps_new) = mu = (1 - sigma) chi(d_min, eps)
     const double sigma = (e_prev > 0.) ? (std::max)(1. - r.final_energy / e_prev, 0.1) : 0.1;

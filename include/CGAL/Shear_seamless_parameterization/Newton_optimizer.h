@@ -219,6 +219,20 @@ struct Newton_options
   /// `|r| <= min(cg_forcing, sqrt(|g| / |g0|)) |g|` (superlinear convergence, Eisenstat and
   /// Walker 1996)
   double cg_forcing = 0.1;
+  /// with `Hessian_projection::Preconditioned_exact`: how the element Hessians of the
+  /// preconditioner (the factorized matrix, whose direction starts the conjugate gradients) are
+  /// made PSD for a problem that is not scale invariant: `Clamp`, `Absolute`, or `Adaptive`
+  /// (`Absolute` while the last step's model ratio is below `adaptive_projection_ratio`, as
+  /// with `Hessian_projection::Adaptive`)
+  Hessian_projection cg_preconditioner = Hessian_projection::Clamp;
+  /// the same for a scale-invariant problem (the optional `NewtonProblem::scale_invariant()`
+  /// returns true: MIPS, smoothness, with or without shear). Measured on 22 shared meshes from
+  /// the pipeline's start (design note 34): `Absolute` cuts the iterations of MIPS + shear
+  /// (median 15.5 -> 13, max 59 -> 47) and smoothness + shear (median 17 -> 12.5, max 48 ->
+  /// 30); for symmetric Dirichlet + shear `Clamp` is better (median 9.5 against 11): clamped
+  /// eigenvalues give near-zero curvature along directions where MIPS's barrier is close,
+  /// and the step runs into the injectivity bound
+  Hessian_projection scale_invariant_cg_preconditioner = Hessian_projection::Absolute;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -431,7 +445,15 @@ public:
     };
     double g0 = -1.;
     const Hessian_projection mode = m_options.projection;
-    bool absolute = mode == Hessian_projection::Absolute || mode == Hessian_projection::Adaptive;
+    // the projection of the factorized matrix: the mode's, or with Preconditioned_exact the
+    // preconditioner's
+    bool scale_invariant = false;
+    if constexpr(internal::has_scale_invariance<std::decay_t<NewtonProblem>>::value) scale_invariant = problem.scale_invariant();
+    const Hessian_projection factorized =
+        mode != Hessian_projection::Preconditioned_exact ? mode
+        : scale_invariant                                 ? m_options.scale_invariant_cg_preconditioner
+                                                          : m_options.cg_preconditioner;
+    bool absolute = factorized == Hessian_projection::Absolute || factorized == Hessian_projection::Adaptive;
     // Exact_when_definite: the exact Hessian is tried after a step the model predicted well (or
     // that grew beyond the Newton step). Measured: waiting after a failed attempt (an indefinite
     // Hessian, one factorization wasted) saves fewer factorizations than it costs iterations
@@ -526,7 +548,7 @@ public:
       rec.energy = e_new;
       const double predicted = -t * slope * (1. - 0.5 * t);
       rec.model_ratio = predicted > 0. ? (e - e_new) / predicted : 0.;
-      if(mode == Hessian_projection::Adaptive)
+      if(factorized == Hessian_projection::Adaptive)
         absolute = !(rec.model_ratio >= m_options.adaptive_projection_ratio);
       // a step grown beyond the Newton step (t > 1) means the model overestimated the curvature
       // along it: the exact Hessian is worth a try then too (the ratio is meaningless for t > 2)

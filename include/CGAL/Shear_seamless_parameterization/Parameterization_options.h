@@ -70,7 +70,9 @@ struct Parameterization_options
   /// optimizer options; the pipeline changes three defaults: `energy_tolerance` 1e-6,
   /// `projection` `Preconditioned_exact` and `max_step_growth` 16 (measured on the shared
   /// meshes: 2-5x fewer iterations to the same energy than projected Newton with clamped
-  /// eigenvalues, issue 12)
+  /// eigenvalues, issue 12); with it, the preconditioner is projected with absolute eigenvalues
+  /// for the scale-invariant energies (MIPS, smoothness) and clamped for symmetric Dirichlet
+  /// (`Newton_options::scale_invariant_cg_preconditioner`, `cg_preconditioner`)
   Newton_options newton;
   /// called after every Newton iteration (may be empty); return false to stop
   std::function<bool(const Newton_iteration&)> progress;
