@@ -952,6 +952,53 @@ TEST(Initial_layout, max_flipped_to_untangle_gives_up_before_untangling)
   EXPECT_EQ(st2.untangling_rounds, 1);
 }
 
+// Initial_layout_options::stiffening_patience: the stiffening stops after that many rounds in a
+// row without fewer flipped faces than the fewest so far, exactly where the counts of a run
+// without it say, and keeps the best layout; 0 runs every round
+TEST(Initial_layout, stiffening_patience_stops_a_stalled_stiffening)
+{
+  Mesh m;
+  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/cheese.off", m), SSP::OK);
+  ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  SSP::Seamless_problem<Mesh> problem(m, p.space);
+  auto run = [&](int patience, std::vector<std::size_t>& counts, SSP::Initial_layout_statistics& st) {
+    SSP::Initial_layout_options o;
+    o.local_untangling_rings = 0;
+    o.max_flipped_to_untangle = 0;  // the stiffening alone
+    o.stiffening_patience = patience;
+    counts.clear();
+    o.log = [&counts](const std::string& line) {
+      const std::size_t colon = line.find(": ");
+      if(line.find("flipped") != std::string::npos && colon != std::string::npos && line.find("stopped") == std::string::npos)
+        counts.push_back(std::size_t(std::stoul(line.substr(colon + 2))));
+    };
+    Eigen::VectorXd y;
+    SSP::compute_initial_layout(problem, y, o, &st);
+    return SSP::count_flipped_faces(problem, problem.x(y));
+  };
+  std::vector<std::size_t> all, stopped;
+  SSP::Initial_layout_statistics st_all, st_stopped;
+  const std::size_t left_all = run(0, all, st_all);
+  ASSERT_EQ(all.size(), std::size_t(1 + st_all.stiffening_rounds));
+  ASSERT_GT(all.back(), 0u);  // cheese.off stays tangled after the stiffening
+  // where patience 1 stops: the first round that does not lower the fewest count
+  std::size_t expected = all.size(), fewest = all[0];
+  for(std::size_t k = 1; k < all.size(); ++k)
+  {
+    if(all[k] >= fewest) { expected = k + 1; break; }
+    fewest = all[k];
+  }
+  ASSERT_LT(expected, all.size()) << "the stiffening of cheese.off never stalled: the test shows nothing";
+  const std::size_t left_stopped = run(1, stopped, st_stopped);
+  EXPECT_EQ(stopped.size(), expected);
+  EXPECT_EQ(std::vector<std::size_t>(all.begin(), all.begin() + std::ptrdiff_t(expected)), stopped);
+  EXPECT_LT(st_stopped.stiffening_rounds, st_all.stiffening_rounds);
+  // the layout kept is the best one seen
+  EXPECT_EQ(left_stopped, *std::min_element(stopped.begin(), stopped.end()));
+  EXPECT_EQ(left_all, *std::min_element(all.begin(), all.end()));
+}
+
 // ---- Feature edges as iso-lines (issue 13, part 1) ----------------------------------------
 
 namespace {

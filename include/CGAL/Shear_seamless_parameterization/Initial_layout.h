@@ -32,6 +32,12 @@ namespace Shear_seamless_parameterization {
 struct Initial_layout_options
 {
   int stiffening_rounds = 10;       ///< at most this many re-solves of the Poisson system with stiffened weights
+  /// when positive: the stiffening also stops after this many rounds in a row that leave no
+  /// fewer flipped faces than the fewest so far (0: it runs all `stiffening_rounds`). The
+  /// pipeline's first attempt with feature iso-lines uses 3, since its remedy for what is left
+  /// is to release the iso-lines there (horse.ply: 5, 5, 5, 5, 7, 7, 7, 7 flipped faces in rounds
+  /// 3-10)
+  int stiffening_patience = 0;
   int max_untangling_rounds = 100;  ///< rounds of (decrease epsilon, a few Newton steps)
   int newton_steps_per_round = 4;   ///< Newton iterations per value of epsilon
   double lambda = 0.5;              ///< area weight of the untangling energy
@@ -338,6 +344,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
     };
     Eigen::VectorXd best_y;
     std::size_t best_flipped = std::numeric_limits<std::size_t>::max();
+    int rounds_without_progress = 0;
     for(int round = 0; round <= options.stiffening_rounds; ++round)
     {
       const auto t_round = Clock::now();
@@ -350,7 +357,8 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         options.log((round == 0 ? std::string("Poisson solve: ") : "stiffening round " + std::to_string(round) + ": ") +
                     internal::flipped_faces_phrase(flipped) + " " +
                     internal::format_seconds(std::chrono::duration<double>(Clock::now() - t_round).count()));
-      if(flipped < best_flipped) { best_flipped = flipped; best_y = p; }
+      if(flipped < best_flipped) { best_flipped = flipped; best_y = p; rounds_without_progress = 0; }
+      else ++rounds_without_progress;
       if(flipped == 0) break;
       // A few flipped faces away from cone points: untangle them locally, moving only the
       // unknowns whose wedges all lie within a few rings (a small block of the Newton system),
@@ -375,6 +383,13 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         }
       }
       if(round == options.stiffening_rounds) break;
+      if(options.stiffening_patience > 0 && rounds_without_progress >= options.stiffening_patience)
+      {
+        if(options.log)
+          options.log("stiffening stopped: " + std::to_string(rounds_without_progress) + " rounds without fewer than " +
+                      internal::flipped_faces_phrase(best_flipped));
+        break;
+      }
       st.stiffening_rounds = round + 1;
       // flipped faces weigh twice as much each round, badly fitted ones a little more
       for(std::size_t i = 0; i < problem.face_count(); ++i)

@@ -615,17 +615,20 @@ private:
     // With feature iso-lines, a layout that stays tangled releases them: first the feature
     // edges near the faces left flipped, then all of them (the field stays aligned); reported
     // in Iso_line_report::released_for_layout. The attempts with iso-lines get fewer
-    // untangling rounds (5, then 30): the Poisson layout with stiffening is flip-free on the CAD
-    // meshes tried; where it is not (spurious sharp edges of organic meshes, bull.off), many
+    // untangling rounds (none, then 30): the Poisson layout with stiffening is flip-free on the
+    // CAD meshes tried; where it is not (spurious sharp edges of organic meshes, bull.off), many
     // rounds cost more than they save.
     for(int attempt = 0;; ++attempt)
     {
       Initial_layout_options la = lo;
       if(space.is_restricted())
       {
-        la.max_untangling_rounds = (std::min)(lo.max_untangling_rounds, attempt == 0 ? 5 : 30);
-        // tangled everywhere after the stiffening (cheese.off: 277 faces): release at once
-        if(attempt == 0) la.max_flipped_to_untangle = (std::max)(std::size_t(20), problem->face_count() / 200);
+        la.max_untangling_rounds = (std::min)(lo.max_untangling_rounds, attempt == 0 ? 0 : 30);
+        // the first attempt releases the iso-lines near what the stiffening leaves flipped
+        // rather than untangle it: on the shared meshes its global untangling never succeeded
+        // (horse.ply: 5 flipped faces at a cone became 1932, 14995, ..., 19 in 5 rounds, 4 s each;
+        // spot_low_resolution.obj: 5 rounds), and the stiffening stops once it stalls
+        if(attempt == 0) la.stiffening_patience = lo.stiffening_patience > 0 ? lo.stiffening_patience : 3;
       }
       code = compute_initial_layout<TriangleMesh, Solver_traits>(*problem, y, la, &r.layout);
       if(code != ERROR_FLIPPED_FACES || !space.is_restricted()) break;
