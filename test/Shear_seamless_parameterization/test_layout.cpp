@@ -25,6 +25,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 namespace SSP = CGAL::Shear_seamless_parameterization;
 typedef CGAL::Simple_cartesian<double> Kernel;
@@ -927,14 +928,33 @@ TEST(Initial_layout, complex_poisson_solve_equals_the_real_one)
   }
 }
 
+namespace {
+
+// demo cheese.off (genus 133) up to its seamless problem: its layout stays tangled after the
+// stiffening (the two tests below); kept in one place, the problem refers to the mesh and space
+struct Cheese_layout_problem
+{
+  Mesh m;
+  std::unique_ptr<ssp_test::Pipeline> pipeline;
+  std::unique_ptr<SSP::Seamless_problem<Mesh>> problem;
+  bool build()
+  {
+    if(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/cheese.off", m) != SSP::OK) return false;
+    pipeline = std::make_unique<ssp_test::Pipeline>(m, ssp_test::Pipeline::Space);
+    if(pipeline->space_code != SSP::OK) return false;
+    problem = std::make_unique<SSP::Seamless_problem<Mesh>>(m, pipeline->space);
+    return true;
+  }
+};
+
+} // namespace
+
 // Initial_layout_options::max_flipped_to_untangle: above it no untangling round is tried
 TEST(Initial_layout, max_flipped_to_untangle_gives_up_before_untangling)
 {
-  Mesh m;
-  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/cheese.off", m), SSP::OK);
-  ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
-  ASSERT_EQ(p.space_code, SSP::OK);
-  SSP::Seamless_problem<Mesh> problem(m, p.space);
+  Cheese_layout_problem cheese;
+  ASSERT_TRUE(cheese.build());
+  const SSP::Seamless_problem<Mesh>& problem = *cheese.problem;
   SSP::Initial_layout_options o;
   o.stiffening_rounds = 0;  // the Poisson layout: 282 flipped faces on cheese.off (genus 133)
   o.local_untangling_rings = 0;
@@ -957,11 +977,9 @@ TEST(Initial_layout, max_flipped_to_untangle_gives_up_before_untangling)
 // without it say, and keeps the best layout; 0 runs every round
 TEST(Initial_layout, stiffening_patience_stops_a_stalled_stiffening)
 {
-  Mesh m;
-  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/cheese.off", m), SSP::OK);
-  ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
-  ASSERT_EQ(p.space_code, SSP::OK);
-  SSP::Seamless_problem<Mesh> problem(m, p.space);
+  Cheese_layout_problem cheese;
+  ASSERT_TRUE(cheese.build());
+  const SSP::Seamless_problem<Mesh>& problem = *cheese.problem;
   auto run = [&](int patience, std::vector<std::size_t>& counts, SSP::Initial_layout_statistics& st) {
     SSP::Initial_layout_options o;
     o.local_untangling_rings = 0;
