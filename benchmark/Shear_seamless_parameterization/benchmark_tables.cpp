@@ -12,6 +12,7 @@
 //                    [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
 //                    [--energy-tolerance T] [--gradient-tolerance T] [--free-scale] [--history]
 //                    [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]
+//                    [--shrink-cut-steps on|off]
 // (the projection, growth, tolerances and --free-scale set Newton_options, for before/after
 // runs of the optimizer; --cg-preconditioner sets the preconditioner's projection of all problems,
 // scale invariant or not; --history prints every Newton iteration)
@@ -186,6 +187,7 @@ int main(int argc, char** argv)
       newton.scale_invariant_cg_preconditioner = newton.cg_preconditioner;
     }
     else if(a == "--injective-fraction") newton.injective_step_fraction = std::atof(value().c_str());
+    else if(a == "--shrink-cut-steps") newton.shrink_cut_steps = value() == "on";
     else if(a == "--history") history = true;
     else if(a == "--free-scale") newton.fix_scale = false;
     else if(a == "--max-step-growth") newton.max_step_growth = std::atof(value().c_str());
@@ -209,7 +211,8 @@ int main(int argc, char** argv)
                    "                        [--max-iterations N] [--markdown F.md] [--json F.json] [--csv F.csv] [--pictures DIR] [--image-size N]\n"
                    "                        [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G] [--energy-tolerance T]\n"
                    "                        [--gradient-tolerance T] [--free-scale] [--history]\n"
-                   "                        [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]\n";
+                   "                        [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]\n"
+                   "                        [--shrink-cut-steps on|off]\n";
       return EXIT_SUCCESS;
     }
     else meshes.push_back(a);

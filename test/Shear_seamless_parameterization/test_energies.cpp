@@ -1041,7 +1041,74 @@ TEST(Newton_convergence, pipeline_defaults)
   EXPECT_EQ(o.newton.max_step_growth, 16.);
   EXPECT_EQ(o.newton.energy_tolerance, 1e-6);
   EXPECT_TRUE(o.newton.fix_scale);
+  EXPECT_TRUE(o.newton.shrink_cut_steps);
   const SSP::Newton_options n;  // the optimizer's own: projected Newton as in the paper
   EXPECT_EQ(n.projection, SSP::Hessian_projection::Clamp);
   EXPECT_EQ(n.max_step_growth, 1.);
+  EXPECT_FALSE(n.shrink_cut_steps);
+}
+
+namespace {
+// a NewtonProblem reduced to what the line search uses: E(y) = (y_0 - 0.3)^2
+struct Parabola_problem
+{
+  double energy(const Eigen::VectorXd& y) const { return (y[0] - 0.3) * (y[0] - 0.3); }
+};
+} // namespace
+
+// backtracking_line_search()'s shrink_while_lower: from y = 0 along p = 1, first trial 0.9
+// (E 0.36 > E(0) = 0.09); 0.45 is the first Armijo step (E 0.0225); without the option it is
+// taken, with it the halving goes on to 0.225 (E 0.005625), and stops since 0.1125 is higher
+// (E 0.0352)
+TEST(Line_search, shrink_while_lower_takes_the_lowest_halving)
+{
+  const Parabola_problem problem;
+  const Eigen::VectorXd y = Eigen::VectorXd::Zero(1), p = Eigen::VectorXd::Ones(1);
+  const double e = problem.energy(y), slope = -0.6;  // dE/dy at 0
+  const SSP::Line_search_result plain = SSP::backtracking_line_search(problem, y, p, e, slope, 0.9, 1e-4, 50, 1., 1.);
+  const SSP::Line_search_result shrunk =
+      SSP::backtracking_line_search(problem, y, p, e, slope, 0.9, 1e-4, 50, 1., 1., true);
+  ASSERT_TRUE(plain.accepted);
+  ASSERT_TRUE(shrunk.accepted);
+  EXPECT_DOUBLE_EQ(plain.step, 0.45);
+  EXPECT_NEAR(plain.energy, 0.0225, 1e-15);
+  EXPECT_DOUBLE_EQ(shrunk.step, 0.225);
+  EXPECT_NEAR(shrunk.energy, 0.005625, 1e-15);
+  // a first trial already below the minimum's step: nothing lower by halving, the same step
+  const SSP::Line_search_result near = SSP::backtracking_line_search(problem, y, p, e, slope, 0.25, 1e-4, 50, 1., 1., true);
+  EXPECT_DOUBLE_EQ(near.step, 0.25);
+}
+
+// Newton_options::shrink_cut_steps (the pipeline's default): MIPS + shear on the torus, whose
+// steps the injective bound cuts, runs differently with and without it and ends at the same
+// minimum, with no flipped face
+TEST(Newton_convergence, shrink_cut_steps)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  Convergence_start s;
+  ASSERT_TRUE(s.build_torus());
+  const SSP::Seamless_problem<Convergence_mesh>& problem = *s.problem;
+  auto run = [&](bool shrink) {
+    SSP::Newton_options o = SSP::Parameterization_options().newton;
+    o.max_iterations = 40;
+    o.shrink_cut_steps = shrink;
+    SSP::Newton_optimizer<Energy> newton(o);
+    Eigen::VectorXd y = s.y0;
+    SSP::Newton_report r = newton.minimize(problem, SSP::internal::pipeline_energy(SSP::Regularizer::MIPS, 10.), y);
+    EXPECT_EQ(r.code, SSP::OK);
+    EXPECT_NE(r.stop, SSP::Newton_stop::Iteration_limit);
+    EXPECT_EQ(SSP::count_flipped_faces(problem, problem.x(y)), 0u);
+    return r;
+  };
+  const SSP::Newton_report on = run(true), off = run(false);
+  // the injective bound cuts some first trials (else the option could not act)
+  bool cut = false;
+  for(const SSP::Newton_iteration& it : off.history) cut = cut || 0.9 * it.max_step < 1.;
+  EXPECT_TRUE(cut);
+  bool differ = on.history.size() != off.history.size();
+  for(std::size_t k = 0; !differ && k < on.history.size(); ++k) differ = on.history[k].energy != off.history[k].energy;
+  EXPECT_TRUE(differ);
+  EXPECT_NEAR(on.final_energy, off.final_energy, 1e-5 * off.final_energy);
+  std::cout << "torus MIPS + shear: " << on.iterations << " iterations with shrink_cut_steps, " << off.iterations
+            << " without\n";
 }

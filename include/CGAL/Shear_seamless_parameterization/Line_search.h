@@ -84,19 +84,32 @@ struct Line_search_result
 /// \param max_backtracks the largest number of trials
 /// \param max_growth the largest step the growth may reach (1: no growth)
 /// \param t_limit an upper bound of the grown step (the injective bound)
+/// \param shrink_while_lower after the first accepted trial, go on halving the step while the
+///        energy keeps decreasing, and take the lowest (for a first trial cut short by the
+///        injective bound: it lies close to the barrier, where a barrier energy rises steeply)
 template <class NewtonProblem>
 Line_search_result backtracking_line_search(const NewtonProblem& problem, const Eigen::VectorXd& y,
                                             const Eigen::VectorXd& p, double e, double slope, double t0,
-                                            double armijo, int max_backtracks, double max_growth, double t_limit)
+                                            double armijo, int max_backtracks, double max_growth, double t_limit,
+                                            bool shrink_while_lower = false)
 {
   Line_search_result r;
   double t = t0, e_new = e;
-  for(int k = 0; k < max_backtracks; ++k, t *= 0.5)
+  int k = 0;
+  for(; k < max_backtracks; ++k, t *= 0.5)
   {
     e_new = problem.energy(y + t * p);
     if(e_new <= e + armijo * t * slope) { r.accepted = true; break; }
   }
   if(!r.accepted) return r;
+  if(shrink_while_lower)
+    for(++k; k < max_backtracks; ++k)
+    {
+      const double e2 = problem.energy(y + (0.5 * t) * p);
+      if(!(e2 < e_new)) break;
+      e_new = e2;
+      t *= 0.5;
+    }
   if(t == 1. && max_growth > 1.)
     for(double t2 = 2.; t2 <= max_growth && t2 <= t_limit; t2 *= 2.)
     {

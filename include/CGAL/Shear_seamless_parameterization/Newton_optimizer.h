@@ -233,6 +233,11 @@ struct Newton_options
   /// eigenvalues give near-zero curvature along directions where MIPS's barrier is close,
   /// and the step runs into the injectivity bound
   Hessian_projection scale_invariant_cg_preconditioner = Hessian_projection::Absolute;
+  /// with `foldover_free`: when the injective bound cuts the first step of the line search
+  /// below 1, the step goes on halving after the first accepted one while the energy keeps
+  /// decreasing (`backtracking_line_search()`'s `shrink_while_lower`): a barrier energy rises
+  /// steeply near the bound, and the first acceptable step can be far above the lowest one
+  bool shrink_cut_steps = false;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -537,7 +542,8 @@ public:
       rec.newton_decrement = -slope;
       const Line_search_result ls = backtracking_line_search(
           problem, y, p, e, slope, t, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
-          m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity());
+          m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity(),
+          m_options.shrink_cut_steps && m_options.foldover_free && t < 1.);
       times.line_search_seconds = seconds(t0);
       if(!ls.accepted) { set_stop(report, Newton_stop::Line_search, "line search found no decrease"); break; }
       t = ls.step;
