@@ -520,6 +520,7 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
     go.max_stiffening_rounds = rounds;
     go.stiffening_factor = factor;
     go.max_untangling_rounds = untangling;
+    go.max_homotopy_steps = 0;  // the stiffening alone
     Mesh quads;
     return SSP::quad_mesh_from_seamless_map(m, uv, quads, go);
   };
@@ -713,6 +714,7 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
     go.max_untangling_rounds = rounds;
+    go.max_homotopy_steps = 0;  // the untangling alone
     UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
     const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
     if(g.ok)
@@ -745,6 +747,79 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   EXPECT_LE(untangled.untangling_rounds, 30);
   EXPECT_EQ(untangled.attempts, 1);
   EXPECT_EQ(untangled.quad_size, none.quad_size);
+}
+
+// Integer_grid_options::max_homotopy_steps and homotopy_iterations at one grid size where the
+// rounded couplingdown map (genus 9) flips faces after the stiffening: without the homotopy
+// (the default) the attempt fails; with it the map is carried from the input to the integers
+// without a flip, at the same quad size, the cones on integer points and the re-optimized
+// energy reported; without the recentring Newton iterations between the steps it needs more
+// steps or does not get there.
+TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
+{
+  Mesh m;
+  SSP::Parameterization_report pr;
+  UV_map uv = parameterize_demo("couplingdown.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
+  SSP::Seamless_space<Mesh> space;
+  ASSERT_EQ(space_of_run(m, space), SSP::OK);
+  EXPECT_EQ(SSP::Integer_grid_options().max_homotopy_steps, 0);
+  EXPECT_EQ(SSP::Integer_grid_options().homotopy_iterations, 4);
+  auto run = [&](int steps, int iterations) {
+    SSP::Integer_grid_options go;
+    go.quad_size = 0.0336;
+    go.max_refinements = 0;
+    go.max_untangling_rounds = 0;
+    go.max_homotopy_steps = steps;
+    go.homotopy_iterations = iterations;
+    UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
+    const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
+    if(g.ok)
+    {
+      std::size_t flipped = 0, off_grid = 0;
+      for(face_descriptor f : m.faces())
+      {
+        const halfedge_descriptor h = m.halfedge(f);
+        flipped += CGAL::orientation(grid[h], grid[m.next(h)], grid[m.next(m.next(h))]) != CGAL::LEFT_TURN;
+      }
+      // the cones (angle sum off 2 pi by a multiple of pi / 2) on integer points
+      std::map<vertex_descriptor, double> angle;
+      for(halfedge_descriptor h : m.halfedges())
+      {
+        if(m.is_border(h)) continue;
+        const Point_2 a = grid[h], b = grid[m.next(h)], c = grid[m.next(m.next(h))];
+        angle[m.target(h)] += std::abs(std::atan2(CGAL::cross_product(CGAL::Vector_3<Kernel>(b.x() - a.x(), b.y() - a.y(), 0),
+                                                                     CGAL::Vector_3<Kernel>(c.x() - a.x(), c.y() - a.y(), 0)).z(),
+                                                  (b - a) * (c - a)));
+        (void)c;
+      }
+      for(halfedge_descriptor h : m.halfedges())
+        if(!m.is_border(h) && std::abs(angle[m.target(h)] - 2 * CGAL_PI) > 0.1)
+          off_grid += std::abs(grid[h].x() - std::round(grid[h].x())) > 1e-6 || std::abs(grid[h].y() - std::round(grid[h].y())) > 1e-6;
+      EXPECT_EQ(flipped, 0u);
+      EXPECT_EQ(off_grid, 0u);
+    }
+    m.remove_property_map(grid);
+    return g;
+  };
+  const SSP::Integer_grid_report none = run(0, 4), carried = run(40, 4), bare = run(40, 0);
+  std::cout << "couplingdown at h 0.0336: " << none.flipped_faces << " flipped after the stiffening; homotopy: "
+            << (carried.ok ? "ok" : carried.message) << " in " << carried.homotopy_steps << " steps (without recentring: "
+            << (bare.ok ? "ok" : bare.message) << " in " << bare.homotopy_steps << " steps)" << std::endl;
+  EXPECT_FALSE(none.ok);
+  EXPECT_GT(none.flipped_faces, 0u);
+  EXPECT_EQ(none.homotopy_steps, 0);
+  EXPECT_FALSE(none.continued);
+  ASSERT_TRUE(carried.ok) << carried.message;
+  EXPECT_TRUE(carried.continued);
+  EXPECT_FALSE(carried.untangled);
+  EXPECT_GT(carried.homotopy_steps, 0);
+  EXPECT_LE(carried.homotopy_steps, 40);
+  EXPECT_EQ(carried.attempts, 1);
+  EXPECT_EQ(carried.quad_size, none.quad_size);
+  EXPECT_TRUE(carried.optimization.kept);
+  EXPECT_GT(carried.optimization.fixed_unknowns, 0u);
+  EXPECT_TRUE(!bare.ok || bare.homotopy_steps > carried.homotopy_steps);
 }
 
 } // namespace

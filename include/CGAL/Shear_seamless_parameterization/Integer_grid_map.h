@@ -65,6 +65,17 @@ struct Integer_grid_options
   /// fixed (the barrier-free energy of the initial layout, `Initial_layout_options`), at most
   /// this many rounds (0: no untangling), before a refinement
   int max_untangling_rounds = 30;
+  /// when the rounded map flips triangles after the stiffening, the map is first carried from
+  /// the (injective) input to the rounded integers by a homotopy that never flips a triangle:
+  /// the integers' values move on the straight line from the input's, each step (an
+  /// infeasible-start Newton step of the pipeline's energy) as far as no triangle flips, then
+  /// `homotopy_iterations` Newton iterations with the values of that step fixed; at most this
+  /// many steps (0: no homotopy, the default: it reaches the integers only where the rounding
+  /// allows an injective map, and then at the cost of several Newton runs per attempt)
+  int max_homotopy_steps = 0;
+  /// Newton iterations after each step of the homotopy but the last (which gets
+  /// `optimization.max_iterations`, at least `homotopy_iterations`)
+  int homotopy_iterations = 4;
   /// the re-optimization of the rounded map with the integers fixed (the pipeline's energy, the
   /// foldover-free Newton: `reoptimize_integer_grid_map()`); `optimization.max_iterations = 0`
   /// writes the rounded map as it is
@@ -92,6 +103,8 @@ struct Integer_grid_report
   int stiffening_rounds = 0;       ///< stiffening rounds of the last quantization (see `Integer_grid_options::max_stiffening_rounds`)
   int untangling_rounds = 0;       ///< untangling rounds of the last quantization (see `Integer_grid_options::max_untangling_rounds`)
   bool untangled = false;          ///< whether the map written was untangled (it flipped after the stiffening)
+  int homotopy_steps = 0;          ///< steps of the homotopy of the last quantization (`Integer_grid_options::max_homotopy_steps`)
+  bool continued = false;          ///< whether the map written came from the homotopy (it flipped after the stiffening)
   Integer_grid_optimization_report optimization;  ///< the re-optimization with the integers fixed
   double seconds = 0.;             ///< run time
 };
@@ -124,6 +137,7 @@ public:
 
   std::vector<C> x0;            // input wedge UVs
   std::vector<C> x;             // result, grid units
+  Eigen::VectorXd y_input;      // the input map as the space's unknowns (units of the input; the global translation apart)
   Eigen::VectorXd z_result;     // its unknowns (the space's free unknowns, then the global translation), grid units
   Eigen::SparseMatrix<double, Eigen::RowMajor> fixed_rows;  // the functionals of z_result that were made integers
   typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
@@ -332,6 +346,132 @@ public:
     r.message.clear();
   }
 
+  // A rounded map that flips, reached from the input by a homotopy that keeps the map
+  // injective: with R the fixed integers' rows, y_in the input and y_r the rounded map, the
+  // values R y move on the line from R y_in to R y_r. Each step is the infeasible-start Newton
+  // step (Boyd and Vandenberghe 10.3) of the pipeline's energy towards the rest of the line:
+  // dy = d + N w with d = (1 - t)(y_r - y_in) (R d = the rest) and N w minimizing the quadratic
+  // model along {R y = const}, so that the barrier's curvature turns the move away from
+  // triangles that would flip; the map moves by the largest fraction of dy that flips nothing
+  // (0.8 of the injective bound), which is that fraction of the rest of the line. Newton on
+  // {R y = b(t)} then recentres it. The rounded map is only the goal of the values: where it
+  // folds, the barrier makes the map go round. Fails when the bound keeps the steps short (a
+  // triangle that the integers force to flip or to degenerate) or accept() refuses the map.
+  void homotopy(Integer_grid_report& r)
+  {
+    const double h = r.quad_size;
+    Eigen::SparseMatrix<double, Eigen::RowMajor> R;
+    Eigen::VectorXd y_rounded;
+    affine_problem(h, R, y_rounded);
+    if(y_input.size() != y_rounded.size()) return;
+    Eigen::VectorXd y = y_input;
+    const Eigen::VectorXd D = y_rounded - y_input;
+    Linear_subspace subspace = internal::affine_subspace_through(R, y);
+    if(subspace.dimension() == 0) return;
+    const bool smooth = options.optimization.regularizer == Regularizer::Smoothness;
+    const Seamless_problem<TriangleMesh> problem(tm, space, smooth);
+    const double w = options.optimization.shear_weight;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto run = [&](const auto& energy) {
+      Seamless_objective<TriangleMesh, std::decay_t<decltype(energy)>> objective(problem, energy);
+      const Eigen::SparseMatrix<double> N = subspace.N, Nt = subspace.N.transpose();
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+      bool analyzed = false;
+      double t = 0.;
+      int steps = 0;
+      Integer_grid_optimization_report last;
+      while(t < 1. && steps < options.max_homotopy_steps)
+      {
+        const double remaining = 1. - t;
+        Eigen::VectorXd g;
+        Eigen::SparseMatrix<double> H;
+        if(!std::isfinite(objective.evaluate(y, g, H, Eigenvalue_filter::Absolute, 1e-8))) break;
+        const Eigen::SparseMatrix<double> Hf = H.template selfadjointView<Eigen::Lower>();
+        const Eigen::VectorXd d = remaining * D;
+        const Eigen::SparseMatrix<double> Hz = Nt * Hf * N;
+        if(!analyzed) { ldlt.analyzePattern(Hz); analyzed = true; }
+        ldlt.factorize(Hz);
+        if(ldlt.info() != Eigen::Success) break;
+        const Eigen::VectorXd wz = ldlt.solve(-(Nt * (g + Hf * d)));
+        Eigen::VectorXd dy = d + N * wz;
+        // searched a little beyond 1, so that a triangle degenerating exactly at the end
+        // (collinear rounded corners) is a bound, not the end; the straight move d when it goes
+        // further (the model's step can be long and short-lived near the barrier: a triangle
+        // much smaller than the grid, armadillo at h = 6, one grid unit ~ 10 edges)
+        double bound = objective.max_step(y, dy, 1.25);
+        if(bound <= 1.)
+        {
+          const double straight = objective.max_step(y, d, 1.25);
+          if(straight > bound) { bound = straight; dy = d; }
+        }
+        const double alpha = bound > 1. ? 1. : 0.8 * bound;
+        if(!(alpha > 1e-4))
+        {
+#ifdef CGAL_SSP_QUAD_DEBUG
+          const Eigen::VectorXd xx = problem.x(y), dx = problem.x(dy);
+          const Eigen::SparseMatrix<double> TN = space.T() * subspace.N;
+          const Eigen::SparseMatrix<double, Eigen::RowMajor> TNr(TN);
+          std::size_t fi = 0;
+          for(auto f : faces(tm))
+          {
+            const Eigen::Matrix2d J = problem.jacobian(fi, xx), DD = problem.jacobian(fi, dx);
+            const double c = J.determinant();
+            const double b = J(0, 0) * DD(1, 1) + DD(0, 0) * J(1, 1) - J(0, 1) * DD(1, 0) - DD(0, 1) * J(1, 0);
+            const double rt = internal::smallest_positive_root(DD.determinant(), b, c);
+            if(rt <= 2 * bound)
+            {
+              std::cerr << "  bounding face " << fi << " root " << rt << " det " << c << ":";
+              for(auto hh : halfedges_around_face(halfedge(f, tm), tm))
+              {
+                const std::size_t ww = space.wedge(hh);
+                std::cerr << " [v" << target(hh, tm) << " (" << xx[2 * ww] / h << "," << xx[2 * ww + 1] / h << ") d ("
+                          << dx[2 * ww] / h << "," << dx[2 * ww + 1] / h << ") target (" << y_rounded.size() << ") free "
+                          << TNr.row(Eigen::Index(2 * ww)).nonZeros() << "/" << TNr.row(Eigen::Index(2 * ww + 1)).nonZeros() << "]";
+              }
+              std::cerr << "\n";
+            }
+            ++fi;
+          }
+#endif
+          break;
+        }
+        ++steps;
+        y += alpha * dy;
+        t = alpha == 1. ? 1. : t + alpha * remaining;
+        const int iterations = t == 1. ? (std::max)(options.optimization.max_iterations, options.homotopy_iterations)
+                                       : options.homotopy_iterations;
+        subspace.offset = y - subspace.N * subspace.z(y);
+        const Integer_grid_optimization_report nr = internal::minimize_on_affine_subspace(problem, energy, subspace, y, iterations);
+        // an energy 1e7 times an isometry's (the energies are normalized by the area) is a
+        // triangle squeezed towards zero area by the integers (two iso-lines through one
+        // triangle rounded to one integer line, beetle.off): the rest of the line would not
+        // widen it again
+        if(!std::isfinite(nr.initial_energy) || !(nr.final_energy < 1e7 * 4.)) break;
+        if(t == 1.) last = nr;
+#ifdef CGAL_SSP_QUAD_DEBUG
+        std::cerr << "  homotopy step " << steps << ": alpha " << alpha << " t " << t << " E " << nr.initial_energy << " -> " << nr.final_energy << "\n";
+#endif
+      }
+      r.homotopy_steps = steps;
+#ifdef CGAL_SSP_QUAD_DEBUG
+      std::cerr << "homotopy at h " << h << ": t " << t << " after " << steps << " steps, "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+#endif
+      if(t < 1.) return false;
+      r.optimization = last;
+      r.optimization.fixed_unknowns = std::size_t(y.size()) - subspace.dimension();
+      return true;
+    };
+    (void)t0;
+    const bool reached = smooth ? run(internal::smooth_pipeline_energy(w)) : run(internal::pipeline_energy(options.optimization.regularizer, w));
+    if(!reached || !accept(y, h, r)) return;
+    r.optimization.kept = true;  // finish() does not run it again
+    r.continued = true;
+    r.flipped_faces = 0;
+    r.ok = true;
+    r.message.clear();
+  }
+
   // The rounded map re-optimized with its integers fixed (Integer_grid_options::optimization),
   // in the units of the input (the energies' scale); kept if accept() takes it.
   void reoptimize(Integer_grid_report& r)
@@ -432,6 +572,7 @@ public:
       return r;
     }
     const Eigen::VectorXd zstar = solver.solve(At * (L * xs));
+    y_input = h * zstar.head(Eigen::Index(2 * m));
 
     // the constraints, as real rows over z
     std::vector<Row> rows;
@@ -1010,10 +1151,10 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
   auto finish = [&](Integer_grid_report& rr) {
     // (an untangled map was re-optimized by untangle(), and there is no rounded map to go back to)
     const std::vector<std::complex<double>> rounded = q.x;
-    if(options.optimization.max_iterations > 0 && !rr.untangled) q.reoptimize(rr);
+    if(options.optimization.max_iterations > 0 && !rr.untangled && !rr.continued) q.reoptimize(rr);
     write();
     if(accept(rr.message)) return true;
-    if(rr.optimization.kept && !rr.untangled)
+    if(rr.optimization.kept && !rr.untangled && !rr.continued)
     {
       q.x = rounded;
       rr.optimization.kept = false;
@@ -1034,6 +1175,13 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
   {
     r = q.run(h);
     r.attempts = attempt + 1;
+    if(!r.ok && r.unsatisfiable == 0 && r.flipped_faces > 0 && options.max_homotopy_steps > 0)
+    {
+      Integer_grid_report c = r;
+      q.homotopy(c);
+      if(c.ok) r = c;
+      else r.homotopy_steps = c.homotopy_steps;
+    }
     if(r.ok) done = finish(r);
     else if(r.unsatisfiable == 0 && r.flipped_faces > 0 &&
             (!fewest_flips || r.flipped_faces < fewest_flips->report.flipped_faces))
@@ -1078,7 +1226,9 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
 /// nearby vertices (at most two edges apart) rounded to one grid point are separated (the
 /// later one rounded to its other neighbour); a map that flips triangles is stiffened (the
 /// flipped faces' weight raised, `Integer_grid_options::max_stiffening_rounds`) and, if it still
-/// flips, untangled with the integers fixed (`Integer_grid_options::max_untangling_rounds`). The
+/// flips, optionally carried from the input to the integers by a homotopy that flips nothing
+/// (`Integer_grid_options::max_homotopy_steps`, off by default) or else untangled with the
+/// integers fixed (`Integer_grid_options::max_untangling_rounds`). The
 /// map is checked for flipped triangles (exact orientation, after the snapping of
 /// `extract_quads()`); if it flips or a constraint could not be made integral, the quantization
 /// is redone with a finer grid (`Integer_grid_options::refinement_factor`), and if it still
