@@ -521,6 +521,7 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
     go.stiffening_factor = factor;
     go.max_untangling_rounds = untangling;
     go.max_homotopy_steps = 0;  // the stiffening alone
+    go.consistent_rounding = false;  // and the cones' separation (repairs) as it was
     Mesh quads;
     return SSP::quad_mesh_from_seamless_map(m, uv, quads, go);
   };
@@ -820,6 +821,38 @@ TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
   EXPECT_TRUE(carried.optimization.kept);
   EXPECT_GT(carried.optimization.fixed_unknowns, 0u);
   EXPECT_TRUE(!bare.ok || bare.homotopy_steps > carried.homotopy_steps);
+}
+
+// Integer_grid_options::consistent_rounding on elephant.off at the default 1000 quads: the
+// nearest integers make faces degenerate or clockwise by the integers alone (cones of one
+// triangle, lines through one triangle), which no map can undo, and the grid is refined; with
+// the next integers tried there (on by default) a coarser grid is kept, nearer the target.
+TEST(QuadPipeline, ConsistentRoundingKeepsACoarserGrid)
+{
+  Mesh m;
+  SSP::Parameterization_report pr;
+  UV_map uv = parameterize_demo("elephant.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
+  EXPECT_TRUE(SSP::Integer_grid_options().consistent_rounding);
+  auto run = [&](bool consistent, SSP::Quad_extraction_report& q) {
+    SSP::Integer_grid_options go;
+    go.consistent_rounding = consistent;
+    Mesh quads;
+    return SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &q);
+  };
+  SSP::Quad_extraction_report qn, qc;
+  const SSP::Integer_grid_report nearest = run(false, qn), consistent = run(true, qc);
+  std::cout << "elephant at 1000 quads: nearest integers " << nearest.attempts << " quantizations, " << qn.quads
+            << " quads; consistent " << consistent.attempts << " quantizations, " << qc.quads << " quads, "
+            << consistent.consistent_roundings << " farther roundings" << std::endl;
+  ASSERT_TRUE(nearest.ok) << nearest.message;
+  ASSERT_TRUE(consistent.ok) << consistent.message;
+  EXPECT_EQ(nearest.consistent_roundings, 0u);
+  EXPECT_LT(consistent.attempts, nearest.attempts);
+  EXPECT_GT(consistent.quad_size, nearest.quad_size);
+  EXPECT_LT(qc.quads, qn.quads);
+  EXPECT_EQ(qc.genus, 3);
+  EXPECT_TRUE(qc.closed);
 }
 
 } // namespace

@@ -26,6 +26,7 @@
 #ifdef CGAL_SSP_QUAD_DEBUG
 #include <iostream>
 #endif
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -50,6 +51,11 @@ struct Integer_grid_options
   std::size_t target_quads = 1000;
   /// whether boundary edges (those within 20 degrees of a UV axis) are put on integer iso-lines
   bool boundary_on_iso_lines = true;
+  /// whether an unknown is rounded to a farther integer (at most 2 away) when the nearest makes
+  /// a face degenerate or clockwise by the integers alone (two corners on one grid point,
+  /// three corners on one iso-line, or a triangle of cones turned over: no injective map has
+  /// such integers)
+  bool consistent_rounding = true;
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
   /// quantization is redone with `h` times `refinement_factor`, at most this many times
   int max_refinements = 5;
@@ -94,6 +100,7 @@ struct Integer_grid_report
   std::size_t rounded = 0;         ///< integer unknowns rounded and fixed, in the greedy order
   std::size_t implied = 0;         ///< constraints made integral by the rounded unknowns (all but the unsatisfiable ones)
   std::size_t unsatisfiable = 0;   ///< dependent constraints left non-integral by the fixed ones
+  std::size_t consistent_roundings = 0;  ///< unknowns rounded to a farther integer by `Integer_grid_options::consistent_rounding` (last pass)
   std::size_t repairs = 0;         ///< cones rounded to their other neighbour so as not to share a grid point with an adjacent cone
   std::size_t cones = 0;           ///< cone vertices (from the UV angle sums)
   std::size_t unaligned_boundary_edges = 0;  ///< boundary edges more than 20 degrees from a UV axis (not constrained)
@@ -853,6 +860,102 @@ public:
       for(auto hh : CGAL::halfedges_around_face(halfedge(f, tm), tm)) wedge_faces[space.wedge(hh)].push_back(face_list.size());
       face_list.push_back(f);
     }
+    // Faces pinned by the integers: corners whose u or v is a constraint row (cone wedges,
+    // boundary lines), an integer combination of the integer unknowns. A rounding that makes
+    // such a face degenerate or clockwise by the integers alone admits no injective map (no
+    // stiffening, untangling or homotopy undoes it: a triangle of three cones on
+    // mannequin-devil.off rounded to (2,12), (2,13), (2,12)). So, when an unknown is rounded
+    // and a pinned face becomes determined by it - two corners at one point, three corners on
+    // one iso-line, or all six coordinates with a non-positive orientation - the next integers
+    // (in order of distance, at most 2 away) are tried first (consistent_rounding).
+    struct Pinned_face { std::size_t face; long row[3][2]; };
+    std::vector<Pinned_face> pinned;
+    std::vector<std::vector<std::size_t>> column_pinned(N);  // the pinned faces a column occurs in
+    if(options.consistent_rounding)
+    {
+      std::size_t fi = 0;
+      for(auto f : faces(tm))
+      {
+        Pinned_face pf;
+        pf.face = fi++;
+        int k = 0, full = 0;
+        int coordinate_count[2] = {0, 0};
+        for(auto hh : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        {
+          Row re, im;
+          add_wedge(re, im, space.wedge(hh), C(1, 0));
+          for(int c = 0; c < 2; ++c)
+          {
+            const auto it = unique.find(row_key(c == 0 ? re : im));
+            pf.row[k][c] = it == unique.end() ? -1 : long(it->second);
+            coordinate_count[c] += pf.row[k][c] >= 0;
+          }
+          full += pf.row[k][0] >= 0 && pf.row[k][1] >= 0;
+          ++k;
+        }
+        if(full < 2 && coordinate_count[0] < 3 && coordinate_count[1] < 3) continue;
+        std::set<std::size_t> cols;
+        for(int kk = 0; kk < 3; ++kk)
+          for(int c = 0; c < 2; ++c)
+            if(pf.row[kk][c] >= 0)
+              for(const auto& e : cur[std::size_t(pf.row[kk][c])]) cols.insert(e.first);
+        for(std::size_t col : cols)
+          if(col / 2 != m) column_pinned[col].push_back(pinned.size());
+        pinned.push_back(pf);
+      }
+    }
+    std::vector<double> column_value(N, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> column_input(N, 0.);  // the unknowns' values at the input map
+    for(std::size_t a = 0; a < nf; ++a) column_input[columns[a]] = g0[Eigen::Index(a)];
+    // the value of constraint row i if all its unknowns are fixed (NaN otherwise); the global
+    // translation counts as 0: it moves every corner alike (coefficient 1 in every wedge row)
+    auto row_value = [&](long i, const std::vector<double>& value) {
+      double v = 0.;
+      for(const auto& e : cur[std::size_t(i)])
+      {
+        if(e.first / 2 == m) continue;
+        const double c = value[e.first];
+        if(std::isnan(c)) return std::numeric_limits<double>::quiet_NaN();
+        v += e.second * c;
+      }
+      return v;
+    };
+    auto pinned_face_invalid = [&](const Pinned_face& pf) {
+      double val[3][2];
+      for(int k = 0; k < 3; ++k)
+        for(int c = 0; c < 2; ++c)
+          val[k][c] = pf.row[k][c] >= 0 ? row_value(pf.row[k][c], column_value) : std::numeric_limits<double>::quiet_NaN();
+      // the values are integers (integer combinations of integers, to round-off)
+      auto known = [&](int k) { return !std::isnan(val[k][0]) && !std::isnan(val[k][1]); };
+      auto same = [](double p, double q) { return std::abs(p - q) < 0.5; };
+      for(int a = 0; a < 3; ++a)
+        for(int b = a + 1; b < 3; ++b)
+          if(known(a) && known(b) && same(val[a][0], val[b][0]) && same(val[a][1], val[b][1])) return true;
+      for(int c = 0; c < 2; ++c)
+        if(!std::isnan(val[0][c]) && !std::isnan(val[1][c]) && !std::isnan(val[2][c]) && same(val[0][c], val[1][c]) &&
+           same(val[1][c], val[2][c]))
+          return true;
+      if(known(0) && known(1) && known(2))
+      {
+        // twice the area of an integer triangle: an integer, at least 1 when positive
+        const double o = (val[1][0] - val[0][0]) * (val[2][1] - val[0][1]) - (val[1][1] - val[0][1]) * (val[2][0] - val[0][0]);
+        if(!(o > 0.5)) return true;
+        // the corners of a face pinned by the integers move on straight lines from the input
+        // to the rounded map (the homotopy, Integer_grid_options::max_homotopy_steps): twice
+        // the area on the way, (1-t)^2 o0 + t^2 o + t(1-t) M, stays positive iff M > -2 sqrt(o0 o)
+        // (a sliver of three cones turned the other way flips on the way: mannequin-devil.off)
+        if(options.max_homotopy_steps <= 0) return false;
+        double in[3][2];
+        for(int k = 0; k < 3; ++k)
+          for(int c = 0; c < 2; ++c) in[k][c] = row_value(pf.row[k][c], column_input);
+        auto cross = [](double ax, double ay, double bx, double by) { return ax * by - ay * bx; };
+        const double o0 = cross(in[1][0] - in[0][0], in[1][1] - in[0][1], in[2][0] - in[0][0], in[2][1] - in[0][1]);
+        const double M = cross(in[1][0] - in[0][0], in[1][1] - in[0][1], val[2][0] - val[0][0], val[2][1] - val[0][1]) +
+                         cross(val[1][0] - val[0][0], val[1][1] - val[0][1], in[2][0] - in[0][0], in[2][1] - in[0][1]);
+        if(o0 > 0. && !(M > -2. * std::sqrt(o0 * o))) return true;
+      }
+      return false;
+    };
     std::map<std::size_t, int> forced;  // column -> +1/-1: round up/down instead of to the nearest
     std::vector<double> column_g(N, 0.);
     std::vector<long> fix_order(N, -1);
@@ -861,6 +964,8 @@ public:
     {
       r.rounded = 0;
       r.max_rounding = 0.;
+      r.consistent_roundings = 0;
+      std::fill(column_value.begin(), column_value.end(), std::numeric_limits<double>::quiet_NaN());
       std::fill(face_weight.begin(), face_weight.end(), 1.);
       g = g0;
       std::vector<char> state(nf, 0);  // 0 open, 1 fixed
@@ -887,7 +992,29 @@ public:
         const std::size_t a = std::size_t(best);
         const double ga = g[Eigen::Index(a)];
         const auto fo = forced.find(columns[a]);
-        const double target = equality_column[columns[a]] ? 0. : std::round(ga) + (fo == forced.end() ? 0 : fo->second);
+        double target = equality_column[columns[a]] ? 0. : std::round(ga) + (fo == forced.end() ? 0 : fo->second);
+        column_value[columns[a]] = target;
+        if(!equality_column[columns[a]] && !column_pinned[columns[a]].empty())
+        {
+          auto consistent = [&]() {
+            for(std::size_t pi : column_pinned[columns[a]])
+              if(pinned_face_invalid(pinned[pi])) return false;
+            return true;
+          };
+          if(!consistent())
+          {
+            // the other integers by distance to ga: on ga's side of the target first
+            const double side = ga >= target ? 1. : -1.;
+            bool found = false;
+            for(double off : {side, -side, 2 * side, -2 * side})
+            {
+              column_value[columns[a]] = target + off;
+              if(consistent()) { target += off; found = true; break; }
+            }
+            if(found) ++r.consistent_roundings;
+            column_value[columns[a]] = target;
+          }
+        }
         column_g[columns[a]] = ga;
         fix_order[columns[a]] = long(fixed.size());
         const Eigen::Index pa = Eigen::Index(pos[a]);
@@ -1091,7 +1218,7 @@ public:
       z_result = z;  // for the re-optimization: the map and the integers it keeps
       fixed_rows = FF;
 #ifdef CGAL_SSP_QUAD_DEBUG
-      std::cerr << "h " << h << " pass " << pass << ": " << r.flipped_faces << " flipped, " << (retry ? "cones moved" : "no cone moved") << "\n";
+      std::cerr << "h " << h << " pass " << pass << ": " << r.flipped_faces << " flipped, " << r.consistent_roundings << " consistent roundings, " << (retry ? "cones moved" : "no cone moved") << "\n";
 #endif
       if(!retry) break;
     }
