@@ -818,7 +818,12 @@ TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
   EXPECT_LE(carried.homotopy_steps, 40);
   EXPECT_EQ(carried.attempts, 1);
   EXPECT_EQ(carried.quad_size, none.quad_size);
+  // the last step's Newton run is the re-optimization: it ran and lowered the energy
+  EXPECT_TRUE(carried.optimization.ran);
   EXPECT_TRUE(carried.optimization.kept);
+  EXPECT_TRUE(std::isfinite(carried.optimization.final_energy));
+  EXPECT_GT(carried.optimization.final_energy, 0.);
+  EXPECT_LE(carried.optimization.final_energy, carried.optimization.initial_energy);
   EXPECT_GT(carried.optimization.fixed_unknowns, 0u);
   EXPECT_TRUE(!bare.ok || bare.homotopy_steps > carried.homotopy_steps);
 }

@@ -51,7 +51,8 @@ struct Integer_grid_options
   std::size_t target_quads = 1000;
   /// whether boundary edges (those within 20 degrees of a UV axis) are put on integer iso-lines
   bool boundary_on_iso_lines = true;
-  /// whether an unknown is rounded to a farther integer (at most 2 away) when the nearest makes
+  /// whether an unknown is rounded to a farther integer (at most 2 away from the one it would
+  /// get: the nearest, or its other neighbour for a separated cone) when that one makes
   /// a face degenerate or clockwise by the integers alone (two corners on one grid point,
   /// three corners on one iso-line, or a triangle of cones turned over: no injective map has
   /// such integers)
@@ -386,6 +387,7 @@ public:
       bool analyzed = false;
       double t = 0.;
       int steps = 0;
+      bool arrived = false;  // t = 1 and the map there passed the energy test
       Integer_grid_optimization_report last;
       while(t < 1. && steps < options.max_homotopy_steps)
       {
@@ -453,8 +455,8 @@ public:
         // triangle squeezed towards zero area by the integers (two iso-lines through one
         // triangle rounded to one integer line, beetle.off): the rest of the line would not
         // widen it again
-        if(!std::isfinite(nr.initial_energy) || !(nr.final_energy < 1e7 * 4.)) break;
-        if(t == 1.) last = nr;
+        if(!std::isfinite(nr.initial_energy) || !((nr.ran ? nr.final_energy : nr.initial_energy) < 1e7 * 4.)) break;
+        if(t == 1.) { last = nr; arrived = true; }
 #ifdef CGAL_SSP_QUAD_DEBUG
         std::cerr << "  homotopy step " << steps << ": alpha " << alpha << " t " << t << " E " << nr.initial_energy << " -> " << nr.final_energy << "\n";
 #endif
@@ -464,15 +466,15 @@ public:
       std::cerr << "homotopy at h " << h << ": t " << t << " after " << steps << " steps, "
                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
 #endif
-      if(t < 1.) return false;
+      if(!arrived) return false;
       r.optimization = last;
       r.optimization.fixed_unknowns = std::size_t(y.size()) - subspace.dimension();
       return true;
     };
-    (void)t0;
     const bool reached = smooth ? run(internal::smooth_pipeline_energy(w)) : run(internal::pipeline_energy(options.optimization.regularizer, w));
     if(!reached || !accept(y, h, r)) return;
-    r.optimization.kept = true;  // finish() does not run it again
+    r.optimization.kept = r.optimization.ran;  // (finish() does not run it again)
+    r.optimization.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.continued = true;
     r.flipped_faces = 0;
     r.ok = true;
@@ -907,14 +909,20 @@ public:
     std::vector<double> column_value(N, std::numeric_limits<double>::quiet_NaN());
     std::vector<double> column_input(N, 0.);  // the unknowns' values at the input map
     for(std::size_t a = 0; a < nf; ++a) column_input[columns[a]] = g0[Eigen::Index(a)];
-    // the value of constraint row i if all its unknowns are fixed (NaN otherwise); the global
-    // translation counts as 0: it moves every corner alike (coefficient 1 in every wedge row)
+    std::vector<long> column_index(N, -1);  // a of column j
+    for(std::size_t a = 0; a < nf; ++a) column_index[columns[a]] = long(a);
+    // the value of constraint row i if all its unknowns are fixed (NaN otherwise). The global
+    // translation s is not waited for: after the cones' substitution its coefficient is 0 in a
+    // cone's own row and not in the others (a substituted cone column is the position, s
+    // included), so it does not cancel between corners; while it is open, the integer nearest
+    // its conditional value (what the greedy rounding will give it) stands in.
     auto row_value = [&](long i, const std::vector<double>& value) {
       double v = 0.;
       for(const auto& e : cur[std::size_t(i)])
       {
-        if(e.first / 2 == m) continue;
-        const double c = value[e.first];
+        double c = value[e.first];
+        if(std::isnan(c) && e.first / 2 == m)
+          c = column_index[e.first] >= 0 ? std::round(g[Eigen::Index(column_index[e.first])]) : column_input[e.first];
         if(std::isnan(c)) return std::numeric_limits<double>::quiet_NaN();
         v += e.second * c;
       }
