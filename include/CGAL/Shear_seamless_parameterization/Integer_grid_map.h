@@ -378,7 +378,6 @@ public:
     if(subspace.dimension() == 0) return;
     const bool smooth = options.optimization.regularizer == Regularizer::Smoothness;
     const Seamless_problem<TriangleMesh> problem(tm, space, smooth);
-    const double w = options.optimization.shear_weight;
     const auto t0 = std::chrono::steady_clock::now();
     auto run = [&](const auto& energy) {
       Seamless_objective<TriangleMesh, std::decay_t<decltype(energy)>> objective(problem, energy);
@@ -417,30 +416,7 @@ public:
         if(!(alpha > 1e-4))
         {
 #ifdef CGAL_SSP_QUAD_DEBUG
-          const Eigen::VectorXd xx = problem.x(y), dx = problem.x(dy);
-          const Eigen::SparseMatrix<double> TN = space.T() * subspace.N;
-          const Eigen::SparseMatrix<double, Eigen::RowMajor> TNr(TN);
-          std::size_t fi = 0;
-          for(auto f : faces(tm))
-          {
-            const Eigen::Matrix2d J = problem.jacobian(fi, xx), DD = problem.jacobian(fi, dx);
-            const double c = J.determinant();
-            const double b = J(0, 0) * DD(1, 1) + DD(0, 0) * J(1, 1) - J(0, 1) * DD(1, 0) - DD(0, 1) * J(1, 0);
-            const double rt = internal::smallest_positive_root(DD.determinant(), b, c);
-            if(rt <= 2 * bound)
-            {
-              std::cerr << "  bounding face " << fi << " root " << rt << " det " << c << ":";
-              for(auto hh : halfedges_around_face(halfedge(f, tm), tm))
-              {
-                const std::size_t ww = space.wedge(hh);
-                std::cerr << " [v" << target(hh, tm) << " (" << xx[2 * ww] / h << "," << xx[2 * ww + 1] / h << ") d ("
-                          << dx[2 * ww] / h << "," << dx[2 * ww + 1] / h << ") target (" << y_rounded.size() << ") free "
-                          << TNr.row(Eigen::Index(2 * ww)).nonZeros() << "/" << TNr.row(Eigen::Index(2 * ww + 1)).nonZeros() << "]";
-              }
-              std::cerr << "\n";
-            }
-            ++fi;
-          }
+          std::cerr << "  homotopy stalled at t " << t << ": injective bound " << bound << " along the step\n";
 #endif
           break;
         }
@@ -471,7 +447,7 @@ public:
       r.optimization.fixed_unknowns = std::size_t(y.size()) - subspace.dimension();
       return true;
     };
-    const bool reached = smooth ? run(internal::smooth_pipeline_energy(w)) : run(internal::pipeline_energy(options.optimization.regularizer, w));
+    const bool reached = internal::with_pipeline_energy(options.optimization, run);
     if(!reached || !accept(y, h, r)) return;
     r.optimization.kept = r.optimization.ran;  // (finish() does not run it again)
     r.optimization.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

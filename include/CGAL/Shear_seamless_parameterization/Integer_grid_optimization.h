@@ -76,6 +76,15 @@ inline Linear_subspace affine_subspace_through(const Eigen::SparseMatrix<double,
   return s;
 }
 
+// calls f with the pipeline's energy of `options` (the face energies, or the smoothness
+// energy's hinge form), the one dispatch of the re-optimization and the quantizer's homotopy
+template <class F>
+auto with_pipeline_energy(const Integer_grid_optimization_options& options, F&& f)
+{
+  return options.regularizer == Regularizer::Smoothness ? f(smooth_pipeline_energy(options.shear_weight))
+                                                        : f(pipeline_energy(options.regularizer, options.shear_weight));
+}
+
 template <class TriangleMesh, class Energy>
 Integer_grid_optimization_report minimize_on_affine_subspace(const Seamless_problem<TriangleMesh>& problem, const Energy& energy,
                                                             const Linear_subspace& subspace, Eigen::VectorXd& y, int max_iterations)
@@ -139,10 +148,8 @@ Integer_grid_optimization_report reoptimize_integer_grid_map(const TriangleMesh&
   const bool smooth = options.regularizer == Regularizer::Smoothness;
   const Seamless_problem<TriangleMesh> problem(tm, space, smooth);
   const int it = options.max_iterations;
-  const Integer_grid_optimization_report nr =
-    smooth ? internal::minimize_on_affine_subspace(problem, internal::smooth_pipeline_energy(options.shear_weight), subspace, y, it)
-           : internal::minimize_on_affine_subspace(problem, internal::pipeline_energy(options.regularizer, options.shear_weight),
-                                                   subspace, y, it);
+  const Integer_grid_optimization_report nr = internal::with_pipeline_energy(
+    options, [&](const auto& energy) { return internal::minimize_on_affine_subspace(problem, energy, subspace, y, it); });
   const std::size_t fixed_unknowns = r.fixed_unknowns;
   r = nr;
   r.fixed_unknowns = fixed_unknowns;
