@@ -2,7 +2,8 @@
 // one mesh: camelhead (a disk) Loop-subdivided 0, 1 (and, with SSP_BENCHMARK_LEVELS=3, 2)
 // times: 22.7k, 90.8k (363k) triangles; energy 10 E_shear + E_iso from the Tutte map.
 //   element evaluation (sequential and TBB), assembly (scatter into the fixed pattern),
-//   numeric factorization with each solver traits model (symbolic analysis outside the loop),
+//   numeric factorization with each solver traits model (symbolic analysis outside the loop;
+//   CHOLMOD single-threaded, its default, and threaded),
 //   line search (injective step bound + one energy evaluation).
 //
 //   benchmark_phases [--benchmark_filter=REGEX] [other Google Benchmark flags]
@@ -107,6 +108,15 @@ void BM_factorization(benchmark::State& state)
   state.counters["nnz"] = double(H.nonZeros());
 }
 
+#if defined(CGAL_SSP_USE_CHOLMOD)
+// CHOLMOD with the threads of OpenMP and OpenBLAS as the libraries set them (the traits'
+// default runs single-threaded): the figure behind that default
+struct Cholmod_threaded_solver_traits : SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>
+{
+  Cholmod_threaded_solver_traits() { set_single_threaded(false); }
+};
+#endif
+
 void BM_line_search(benchmark::State& state)
 {
   auto& d = disk(int(state.range(0)));
@@ -148,6 +158,7 @@ BENCHMARK_TEMPLATE(BM_factorization, SSP::Eigen_LLT_solver_traits)->Apply([](ben
 #if defined(CGAL_SSP_USE_CHOLMOD)
 BENCHMARK_TEMPLATE(BM_factorization, SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>)->Apply([](benchmark::internal::Benchmark* b) { levels(b, false); })->ArgNames({"level"});
 BENCHMARK_TEMPLATE(BM_factorization, SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>)->Apply([](benchmark::internal::Benchmark* b) { levels(b, false); })->ArgNames({"level"});
+BENCHMARK_TEMPLATE(BM_factorization, Cholmod_threaded_solver_traits)->Apply([](benchmark::internal::Benchmark* b) { levels(b, false); })->ArgNames({"level"});
 #endif
 BENCHMARK(BM_line_search)->Apply([](benchmark::internal::Benchmark* b) { levels(b, false); })->ArgNames({"level"});
 

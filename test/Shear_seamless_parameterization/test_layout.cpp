@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -318,6 +319,44 @@ TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
   expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<>>();
   expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>>();
   expect_same_iterates_as_ldlt<SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::AMD>>();
+}
+
+// The traits' calls run single-threaded by default (OpenMP regions and OpenBLAS kernels on the
+// calling thread) and restore the process's settings after; `set_single_threaded(false)` leaves
+// the threads alone. Both give the same iterates.
+TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
+{
+  struct Threaded : SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>
+  {
+    Threaded() { set_single_threaded(false); }
+  };
+  expect_same_iterates_as_ldlt<Threaded>();
+  Eigen::SparseMatrix<double> A(2000, 2000);
+  A.setIdentity();
+  namespace I = SSP::internal;
+  const int blas_before = I::openblas_threads(), levels_before = I::openmp_max_active_levels();
+  // OpenBLAS is this build's BLAS (libopenblas0-pthread, installed by the setup): more than one
+  // thread on a machine with several cores unless OPENBLAS_NUM_THREADS says otherwise
+  SSP::Cholmod_solver_traits<> single;
+  EXPECT_TRUE(single.single_threaded());
+  ASSERT_TRUE(single.analyze_pattern(A));
+  ASSERT_TRUE(single.factorize(A));
+  if(blas_before > 0) EXPECT_EQ(single.blas_threads_of_last_factorization(), 1);
+  EXPECT_EQ(I::openblas_threads(), blas_before);
+  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
+  Threaded threaded;
+  EXPECT_FALSE(threaded.single_threaded());
+  ASSERT_TRUE(threaded.analyze_pattern(A));
+  ASSERT_TRUE(threaded.factorize(A));
+  EXPECT_EQ(threaded.blas_threads_of_last_factorization(), blas_before);
+  {
+    // inside the scope: one thread for both libraries (when present)
+    I::Single_threaded_blas_scope scope;
+    if(blas_before > 0) EXPECT_EQ(I::openblas_threads(), 1);
+    if(levels_before >= 0) EXPECT_EQ(I::openmp_max_active_levels(), 0);
+  }
+  EXPECT_EQ(I::openblas_threads(), blas_before);
+  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
 }
 #endif
 

@@ -154,9 +154,12 @@ std::vector<Eigen::Index> unknowns_near_flipped_faces(const Seamless_problem<Tri
 // Untangling (Garanzha et al. 2021): rounds of a few Newton steps on the untangling energy,
 // epsilon decreased as the map improves, until no face is flipped. With `active`, only those
 // entries of y move. Returns the number of flipped faces left, or -1 if a solve failed.
+// `reduction` (optional): the restriction of the problem's pattern to the space's subspace,
+// shared with the Poisson solves (built here when empty, and kept for the next call).
 template <class SolverTraits, class TriangleMesh>
 std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y, const Initial_layout_options& options,
-                     Initial_layout_statistics& st, const std::vector<Eigen::Index>* active, int max_rounds)
+                     Initial_layout_statistics& st, const std::vector<Eigen::Index>* active, int max_rounds,
+                     std::shared_ptr<const Subspace_reduction>* reduction = nullptr)
 {
   Eigen::VectorXd x = problem.x(y);
   auto min_det = [&](const Eigen::VectorXd& xx) {
@@ -187,7 +190,9 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
   if(restricted)
   {
     z = subspace.z(y);
-    on_subspace.reset(new Subspace_problem<Seamless_objective<TriangleMesh, Energy>>(objective, subspace));
+    on_subspace.reset(new Subspace_problem<Seamless_objective<TriangleMesh, Energy>>(
+        objective, subspace, reduction != nullptr ? *reduction : nullptr));
+    if(reduction != nullptr) *reduction = on_subspace->reduction();
     if(active != nullptr)
     {
       std::vector<char> is_active(std::size_t(y.size()), 0);
@@ -295,10 +300,17 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
   // numeric factorization each round). This moves cone points back inside their stars,
   // which untangling alone (a local method) does not: see the closing note of the issue.
   Eigen::VectorXd x;
+  // with other constraints (feature iso-lines): the problem's pattern restricted to them, built
+  // once for the Poisson solves and the untangling
+  std::shared_ptr<const internal::Subspace_reduction> reduction;
   {
     // the stiffness: face weight factors of the Poisson energy
     std::vector<double> stiffness(problem.face_count(), 1.);
-    std::unique_ptr<Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>> poisson;
+    typedef Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy> Poisson_objective;
+    std::unique_ptr<Poisson_objective> poisson;
+    // built once, not per stiffening round: its reduction (N^T P N and its plan) costs about as
+    // much as a re-solve (horse.ply, 130 iso-line edges: 0.3 s)
+    std::unique_ptr<Subspace_problem<Poisson_objective>> poisson_on_subspace;
     std::unique_ptr<internal::Complex_poisson_system<TriangleMesh>> complex_system;
     SolverTraits solver;
     internal::Complex_cholesky complex_solver;
@@ -320,7 +332,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         for(Eigen::Index j = 0; j < yc.size(); ++j) { p[2 * j] = yc[j].real(); p[2 * j + 1] = yc[j].imag(); }
         return true;
       }
-      if(!poisson) poisson.reset(new Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>(problem, internal::Frame_least_squares_energy()));
+      if(!poisson) poisson.reset(new Poisson_objective(problem, internal::Frame_least_squares_energy()));
       for(std::size_t i = 0; i < problem.face_count(); ++i) poisson->set_face_weight_factor(i, stiffness[i]);
       // the energy is quadratic, so one Newton step from 0 is its minimizer
       Eigen::VectorXd zero = Eigen::VectorXd::Zero(Eigen::Index(problem.dimension())), g;
@@ -328,9 +340,13 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
       if(restricted)
       {
         // in the subspace z of the other constraints: p = N z
-        Subspace_problem<Seamless_objective<TriangleMesh, internal::Frame_least_squares_energy>> on_subspace(*poisson, subspace);
+        if(!poisson_on_subspace)
+        {
+          poisson_on_subspace.reset(new Subspace_problem<Poisson_objective>(*poisson, subspace, reduction));
+          reduction = poisson_on_subspace->reduction();
+        }
         Eigen::VectorXd zz = Eigen::VectorXd::Zero(Eigen::Index(subspace.dimension())), pz;
-        on_subspace.evaluate(zz, g, H, Eigenvalue_filter::Clamp, 0.);
+        poisson_on_subspace->evaluate(zz, g, H, Eigenvalue_filter::Clamp, 0.);
         if(!analyzed && !solver.analyze_pattern(H)) return false;
         analyzed = true;
         if(!solver.factorize(H) || !solver.solve(-g, pz)) return false;
@@ -373,7 +389,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
           // (the untangling objective has its own weights: no stiffness)
           Eigen::VectorXd y_local = p;
           const std::size_t left = internal::untangle<SolverTraits>(problem, y_local, options, st, &active,
-                                                                    options.max_local_untangling_rounds);
+                                                                    options.max_local_untangling_rounds, &reduction);
           if(left == 0)
           {
             best_flipped = 0;
@@ -411,7 +427,7 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
   std::size_t flipped = st.flipped_after_stiffening;
   if(flipped > 0 && flipped <= options.max_flipped_to_untangle)
   {
-    flipped = internal::untangle<SolverTraits>(problem, y, options, st, nullptr, options.max_untangling_rounds);
+    flipped = internal::untangle<SolverTraits>(problem, y, options, st, nullptr, options.max_untangling_rounds, &reduction);
     if(flipped == std::size_t(-1)) return ERROR_SOLVER_FAILED;
     x = problem.x(y);
   }

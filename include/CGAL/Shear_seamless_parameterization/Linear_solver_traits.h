@@ -12,6 +12,7 @@
 #include <Eigen/Sparse>
 
 #if defined(CGAL_SSP_USE_CHOLMOD)
+#include <CGAL/Shear_seamless_parameterization/internal/single_threaded_blas.h>
 #include <Eigen/CholmodSupport>
 #endif
 
@@ -140,6 +141,14 @@ enum class Cholmod_ordering
 /// The supernodal factorization runs in dense BLAS kernels: it pays with an optimized BLAS
 /// (OpenBLAS, package libopenblas0-pthread); with the reference BLAS it is slower than
 /// `Eigen_LDLT_solver_traits`.
+///
+/// By default its calls run on one thread: CHOLMOD 5 runs small loops of the factorization in
+/// OpenMP regions of a compiled-in team of 4 threads and OpenBLAS threads each dense kernel,
+/// and the supernodes of a surface mesh are too small to gain from it (horse.ply, 97k faces,
+/// 2 cores: the layout 11.7 -> 8.6 s, Newton 8.2 -> 6.2 s single-threaded). The caller's
+/// OpenMP and OpenBLAS settings are restored after each call. `set_single_threaded(false)`
+/// (e.g. in the constructor of a derived class, since the optimizer default-constructs its
+/// solver) leaves the threads to the libraries' own settings.
 /// \tparam Ordering the fill-reducing ordering, chosen once in the symbolic analysis
 ///
 /// \cgalModels `NewtonSolverTraits`
@@ -147,6 +156,8 @@ template <Cholmod_ordering Ordering = Cholmod_ordering::Default>
 class Cholmod_solver_traits
   : public internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
 {
+  typedef internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>> Base;
+
 public:
   /// creates it and sets the ordering
   Cholmod_solver_traits()
@@ -155,16 +166,51 @@ public:
     if(Ordering == Cholmod_ordering::AMD) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; c.postorder = 1; }
     if(Ordering == Cholmod_ordering::METIS) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; c.postorder = 1; }
   }
+  /// whether the analysis, factorizations and solves run on the calling thread only (OpenMP
+  /// regions and OpenBLAS kernels included; default: true)
+  void set_single_threaded(bool single) { m_single_threaded = single; }
+  /// see `set_single_threaded()`
+  bool single_threaded() const { return m_single_threaded; }
+  /// the number of threads OpenBLAS was set to during the last `factorize()` (0: OpenBLAS is
+  /// not the BLAS of this process, or nothing was factorized yet)
+  int blas_threads_of_last_factorization() const { return m_blas_threads; }
+
+  /// analyzes the pattern of `A` (the fill-reducing ordering)
+  bool analyze_pattern(const Matrix& A)
+  {
+    internal::Single_threaded_blas_scope scope(m_single_threaded);
+    return Base::analyze_pattern(A);
+  }
+  /// factorizes `A` (same pattern as the analyzed one)
+  bool factorize(const Matrix& A)
+  {
+    internal::Single_threaded_blas_scope scope(m_single_threaded);
+    m_blas_threads = internal::openblas_threads();
+    return Base::factorize(A);
+  }
+  /// solves `A x = b` with the last factorization
+  bool solve(const Vector& b, Vector& x)
+  {
+    internal::Single_threaded_blas_scope scope(m_single_threaded);
+    return Base::solve(b, x);
+  }
+
+private:
+  bool m_single_threaded = true;
+  int m_blas_threads = 0;
 };
 #endif
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
 /// The default model of `NewtonSolverTraits`: the faster of the above for the size at hand,
-/// chosen in `analyze_pattern()`. Measured with this package's benchmarks (2 cores, OpenBLAS),
-/// seconds per numeric factorization, LDLT (AMD) vs CHOLMOD supernodal (METIS):
-/// camelhead 22.7k triangles 0.082 vs 0.096, armadillo 52k 0.148 vs 0.249, camelhead
-/// subdivided 90.8k 0.73 vs 0.36; with the hinge terms of the smoothness energy (about 15
-/// entries per row) elephant 5.6k 0.014 vs 0.024, fandisk 12.9k 0.192 vs 0.080.
+/// chosen in `analyze_pattern()`. Measured on 2 cores with OpenBLAS, seconds per Newton
+/// iteration of the pipeline (10 shear + iso), LDLT (AMD) vs CHOLMOD supernodal (METIS, single-
+/// threaded): elephant 5.6k faces 0.024 vs 0.030, fertility 9k 0.056 vs 0.055, fandisk 12.9k
+/// 0.105 vs 0.080, camelhead 22.7k 0.18 vs 0.12; with the hinge terms of the smoothness energy
+/// (about 15 entries per row) elephant 0.13 vs 0.12, fertility 0.28 vs 0.17, fandisk 0.47 vs
+/// 0.26. One factorization alone (`benchmark_phases`): camelhead 0.13 vs 0.06, camelhead
+/// subdivided 90.8k 1.65 vs 0.47. (Before CHOLMOD ran single-threaded the crossing was at
+/// 60k unknowns: its threads cost more than they gained on this machine.)
 /// So CHOLMOD with METIS (when available) where `prefers_supernodal()`, LDLT otherwise.
 ///
 /// \cgalModels `NewtonSolverTraits`
@@ -177,12 +223,12 @@ public:
   typedef Eigen::VectorXd Vector;
 
   /// the number of unknowns from which the supernodal factorization is used
-  static Eigen::Index threshold() { return 60000; }
+  static Eigen::Index threshold() { return 10000; }
   /// whether the supernodal factorization is chosen for `A`: from `threshold()` unknowns on,
-  /// or for dense patterns (hinge terms: 15 entries per row) from 150k non-zeros on
+  /// or for dense patterns (hinge terms: 15 entries per row) from 50k non-zeros on
   static bool prefers_supernodal(const Matrix& A)
   {
-    return A.rows() >= threshold() || (A.nonZeros() >= 150000 && A.nonZeros() >= 12 * A.rows());
+    return A.rows() >= threshold() || (A.nonZeros() >= 50000 && A.nonZeros() >= 12 * A.rows());
   }
   /// whether the supernodal (CHOLMOD) factorization was chosen
   bool uses_cholmod() const { return m_cholmod; }

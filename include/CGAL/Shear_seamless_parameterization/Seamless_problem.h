@@ -6,12 +6,15 @@
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_SEAMLESS_PROBLEM_H
 
 #include <CGAL/Shear_seamless_parameterization/Energies/Energy_element.h>
+#include <CGAL/Shear_seamless_parameterization/Fixed_pattern_assembler.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/internal/mesh_indexing.h>
 
 #include <array>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace CGAL {
@@ -23,7 +26,7 @@ namespace Shear_seamless_parameterization {
 /// wedges, its target frame and its weight `A_f / A`; for hinge energies (smoothness) the
 /// interior edges with their connection and matching (eq. 12). It is immutable once built and
 /// knows no energy: `Seamless_objective` binds it to an energy (and assembles with a
-/// `Fixed_pattern_assembler`), `max_injective_step()` (Line_search.h) bounds a step and
+/// `Fixed_pattern_assembler` into the problem's one `Assembly_pattern`), `max_injective_step()` (Line_search.h) bounds a step and
 /// `count_flipped_faces()` / `check_layout()` (Layout_check.h) check a map.
 template <class TriangleMesh>
 class Seamless_problem
@@ -150,8 +153,25 @@ public:
                                    x[2 * w[2]], x[2 * w[2] + 1]);
   }
 
+  /// returns the Hessian's sparsity pattern with the positions of the elements' entries in it
+  /// (`Assembly_pattern`), built on the first call and shared by every `Seamless_objective`
+  /// on this problem (and on its copies: the problem is immutable). Thread-safe.
+  std::shared_ptr<const Assembly_pattern> assembly_pattern() const
+  {
+    std::lock_guard<std::mutex> lock(m_pattern_cache->mutex);
+    if(!m_pattern_cache->pattern) m_pattern_cache->pattern = Assembly_pattern::build(*this);
+    return m_pattern_cache->pattern;
+  }
+
 private:
+  struct Pattern_cache
+  {
+    std::mutex mutex;
+    std::shared_ptr<const Assembly_pattern> pattern;
+  };
+
   const Seamless_space<TriangleMesh>& m_space;
+  std::shared_ptr<Pattern_cache> m_pattern_cache = std::make_shared<Pattern_cache>();
   std::vector<Triangle_jacobian> m_triangles;
   std::vector<std::array<std::size_t, 3>> m_wedges;
   std::vector<double> m_weights;

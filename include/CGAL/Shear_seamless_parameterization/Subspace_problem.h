@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -33,6 +34,19 @@ inline Eigen::SparseMatrix<double> lower_part(const Eigen::SparseMatrix<double>&
   return L;
 }
 
+// What restricting a Hessian pattern P to y = N z needs, independent of the energy: N^T, the
+// pattern of N^T P N and the plan of the reduction (see Subspace_problem::build_plan). Problems
+// on the same pattern and subspace share one (the layout's Poisson and untangling objectives:
+// horse.ply, 0.5 s per build).
+struct Subspace_reduction
+{
+  struct Plan_entry { Eigen::Index from, to; double c; };
+  Eigen::SparseMatrix<double> Nt, pattern;
+  std::vector<Plan_entry> plan;
+  Eigen::Index source_rows = 0, source_nonzeros = 0;  // of P
+  Eigen::Index plan_nonzeros = 0;
+};
+
 } // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -49,27 +63,49 @@ public:
   /// `Eigen::VectorXd`
   typedef Eigen::VectorXd Vector;
 
-  /// wraps `problem` (kept by reference) on `subspace` (kept by reference)
-  Subspace_problem(Problem& problem, const Linear_subspace& subspace)
-    : m_problem(problem), m_subspace(subspace), m_Nt(subspace.N.transpose())
+  /// wraps `problem` (kept by reference) on `subspace` (kept by reference). `shared`: the
+  /// reduction of another `Subspace_problem` on the same subspace (its `reduction()`), used
+  /// when it was built for a pattern of the same size as `problem`'s (an objective with other
+  /// energies on the same `Seamless_problem`), else ignored
+  Subspace_problem(Problem& problem, const Linear_subspace& subspace,
+                   std::shared_ptr<const internal::Subspace_reduction> shared = nullptr)
+    : m_problem(problem), m_subspace(subspace)
   {
-    Matrix ones = problem.pattern();
+    const Matrix& P = problem.pattern();
+    if(shared && shared->source_rows == P.rows() && shared->source_nonzeros == P.nonZeros() &&
+       shared->Nt.cols() == subspace.N.rows() && shared->Nt.rows() == subspace.N.cols())
+    {
+      m_reduction = std::move(shared);
+      return;
+    }
+    auto r = std::make_shared<internal::Subspace_reduction>();
+    r->Nt = subspace.N.transpose();
+    r->source_rows = P.rows();
+    r->source_nonzeros = P.nonZeros();
+    m_building = r.get();
+    Matrix ones = P;
     for(Eigen::Index k = 0; k < ones.nonZeros(); ++k) ones.valuePtr()[k] = 1.;
-    m_pattern = reduce(ones);
-    build_plan(problem.pattern());
+    r->pattern = reduce(ones);
+    build_plan(P, *r);
+    m_building = nullptr;
+    m_reduction = std::move(r);
   }
+
+  /// returns the reduction of the pattern to the subspace, to share with another
+  /// `Subspace_problem` on the same pattern and subspace
+  std::shared_ptr<const internal::Subspace_reduction> reduction() const { return m_reduction; }
 
   /// returns `dim(z)`
   std::size_t dimension() const { return m_subspace.dimension(); }
   /// returns the Hessian's pattern (lower triangle)
-  const Matrix& pattern() const { return m_pattern; }
+  const Matrix& pattern() const { return m_reduction->pattern; }
   /// returns the energy at `N z`
   double energy(const Vector& z) const { return m_problem.energy(m_subspace.y(z)); }
   /// returns the energy at `N z`, its gradient and Hessian in `z`
   double evaluate(const Vector& z, Vector& gradient, Matrix& hessian, Eigenvalue_filter filter, double regularization)
   {
     const double e = m_problem.evaluate(m_subspace.y(z), m_g, m_H, filter, regularization);
-    gradient = m_Nt * m_g;
+    gradient = reduction_data().Nt * m_g;
     hessian = reduce(m_H);
     return e;
   }
@@ -88,7 +124,7 @@ public:
       m_problem.evaluate(y, g_exact, m_H_exact, Eigenvalue_filter::None, regularization);
       e = m_problem.evaluate(y, m_g, m_H, filter, regularization);
     }
-    gradient = m_Nt * m_g;
+    gradient = reduction_data().Nt * m_g;
     hessian = reduce(m_H);
     exact_hessian = reduce(m_H_exact);
     return e;
@@ -117,11 +153,15 @@ private:
   // to (b, a): the lower triangle gets it once, twice on its diagonal. Precomputed once, a
   // reduction is then one pass over the plan instead of a general sparse product per
   // evaluation (fandisk, 698 iso-line edges: 87 -> 74 ms per Newton iteration).
-  struct Plan_entry { Eigen::Index from, to; double c; };
-  void build_plan(const Matrix& H_pattern)
+  typedef internal::Subspace_reduction::Plan_entry Plan_entry;
+  // the reduction in use: the one being built (in the constructor), else the shared one
+  const internal::Subspace_reduction& reduction_data() const { return m_building != nullptr ? *m_building : *m_reduction; }
+  void build_plan(const Matrix& H_pattern, internal::Subspace_reduction& r)
   {
-    m_plan.clear();
-    m_plan_nonzeros = H_pattern.nonZeros();
+    std::vector<Plan_entry>& plan = r.plan;
+    const Matrix& reduced = r.pattern;
+    plan.clear();
+    r.plan_nonzeros = H_pattern.nonZeros();
     const Eigen::SparseMatrix<double, Eigen::RowMajor> N(m_subspace.N);
     // a plan much larger than H (long rows of N: many crossing iso-lines through cones) costs
     // more to build than the general products it saves: keep those
@@ -133,13 +173,13 @@ private:
                   double(N.outerIndexPtr()[col + 1] - N.outerIndexPtr()[col]);
       if(size > 4. * double(H_pattern.nonZeros()) + 1e5) return;
     }
-    auto position = [&](int a, int b, Eigen::Index& at) {  // of (max, min) in m_pattern
-      const int r = (std::max)(a, b), c = (std::min)(a, b);
-      const int* begin = m_pattern.innerIndexPtr() + m_pattern.outerIndexPtr()[c];
-      const int* end = m_pattern.innerIndexPtr() + m_pattern.outerIndexPtr()[c + 1];
-      const int* pos = std::lower_bound(begin, end, r);
-      if(pos == end || *pos != r) return false;
-      at = Eigen::Index(pos - m_pattern.innerIndexPtr());
+    auto position = [&](int a, int b, Eigen::Index& at) {  // of (max, min) in reduced
+      const int row = (std::max)(a, b), col = (std::min)(a, b);
+      const int* begin = reduced.innerIndexPtr() + reduced.outerIndexPtr()[col];
+      const int* end = reduced.innerIndexPtr() + reduced.outerIndexPtr()[col + 1];
+      const int* pos = std::lower_bound(begin, end, row);
+      if(pos == end || *pos != row) return false;
+      at = Eigen::Index(pos - reduced.innerIndexPtr());
       return true;
     };
     for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
@@ -156,29 +196,32 @@ private:
             const int a = int(ia.col()), b = int(jb.col());
             // a diagonal entry of H gives R_ab = R_ba: the lower one once (visited as (a, b) and (b, a))
             if(i == j && a < b) continue;
-            if(i != j && a == b) { if(position(a, b, at)) m_plan.push_back({k, at, 2. * c}); continue; }
-            if(position(a, b, at)) m_plan.push_back({k, at, c});
+            if(i != j && a == b) { if(position(a, b, at)) plan.push_back({k, at, 2. * c}); continue; }
+            if(position(a, b, at)) plan.push_back({k, at, c});
           }
       }
   }
 
-  // lower triangle of N^T H N, H given by its lower triangle, written into m_pattern's pattern
+  // lower triangle of N^T H N, H given by its lower triangle, written into reduced's pattern
   Matrix reduce(const Matrix& H_lower) const
   {
-    if(!m_plan.empty() && H_lower.nonZeros() == m_plan_nonzeros && H_lower.isCompressed())
+    const internal::Subspace_reduction& r = reduction_data();
+    const std::vector<Plan_entry>& plan = r.plan;
+    const Matrix& reduced = r.pattern;
+    if(!plan.empty() && H_lower.nonZeros() == r.plan_nonzeros && H_lower.isCompressed())
     {
-      Matrix out = m_pattern;
+      Matrix out = reduced;
       double* v = out.valuePtr();
       for(Eigen::Index k = 0; k < out.nonZeros(); ++k) v[k] = 0.;
       const double* h = H_lower.valuePtr();
-      for(const Plan_entry& e : m_plan) v[e.to] += e.c * h[e.from];
+      for(const Plan_entry& e : plan) v[e.to] += e.c * h[e.from];
       return out;
     }
     const Matrix H = H_lower.template selfadjointView<Eigen::Lower>();
-    Matrix R = internal::lower_part(Matrix(m_Nt * H * m_subspace.N));
-    if(m_pattern.nonZeros() == 0) return R;  // building the pattern
+    Matrix R = internal::lower_part(Matrix(r.Nt * H * m_subspace.N));
+    if(reduced.nonZeros() == 0) return R;  // building the pattern
     // the product's structure can lose entries that cancel: scatter into the fixed pattern
-    Matrix out = m_pattern;
+    Matrix out = reduced;
     for(Eigen::Index k = 0; k < out.nonZeros(); ++k) out.valuePtr()[k] = 0.;
     for(Eigen::Index c = 0; c < R.outerSize(); ++c)
     {
@@ -195,10 +238,8 @@ private:
 
   Problem& m_problem;
   const Linear_subspace& m_subspace;
-  Matrix m_Nt;
-  Matrix m_pattern;
-  std::vector<Plan_entry> m_plan;
-  Eigen::Index m_plan_nonzeros = 0;
+  std::shared_ptr<const internal::Subspace_reduction> m_reduction;
+  internal::Subspace_reduction* m_building = nullptr;
   Vector m_g;
   Matrix m_H, m_H_exact;
 };

@@ -23,6 +23,7 @@
 
 #include <Eigen/Sparse>
 #if defined(CGAL_SSP_USE_CHOLMOD)
+#include <CGAL/Shear_seamless_parameterization/internal/single_threaded_blas.h>
 #include <Eigen/CholmodSupport>
 #endif
 
@@ -148,6 +149,7 @@ public:
     m_cholmod = A.rows() >= threshold();
     if(m_cholmod)
     {
+      Single_threaded_blas_scope scope;  // see single_threaded_blas.h
       m_supernodal.analyzePattern(A);
       return m_supernodal.info() == Eigen::Success;
     }
@@ -160,6 +162,7 @@ public:
 #if defined(CGAL_SSP_USE_CHOLMOD)
     if(m_cholmod)
     {
+      Single_threaded_blas_scope scope;
       m_supernodal.factorize(A);
       return m_supernodal.info() == Eigen::Success;
     }
@@ -172,6 +175,7 @@ public:
 #if defined(CGAL_SSP_USE_CHOLMOD)
     if(m_cholmod)
     {
+      Single_threaded_blas_scope scope;
       x = m_supernodal.solve(b);
       return m_supernodal.info() == Eigen::Success && x.allFinite();
     }
