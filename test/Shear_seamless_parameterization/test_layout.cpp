@@ -323,7 +323,8 @@ TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
 
 // The traits' calls run single-threaded by default (OpenMP regions and OpenBLAS kernels on the
 // calling thread) and restore the process's settings after; `set_single_threaded(false)` leaves
-// the threads alone. Both give the same iterates.
+// the threads alone. Both give the same iterates. The setup installs OpenBLAS (pthreads) and
+// CHOLMOD links libgomp: both controls must be found.
 TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
 {
   struct Threaded : SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>
@@ -331,32 +332,47 @@ TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
     Threaded() { set_single_threaded(false); }
   };
   expect_same_iterates_as_ldlt<Threaded>();
+  namespace I = SSP::internal;
+  const I::Thread_controls& c = I::Thread_controls::instance();
+  ASSERT_TRUE(c.has_openblas());
+  ASSERT_TRUE(c.has_openmp());
+  const int blas_original = I::openblas_threads(), levels_original = I::openmp_max_active_levels();
+  // settings a caller may have, other than the defaults
+  c.openblas_set_num_threads(3);
+  c.omp_set_max_active_levels(2);
+  ASSERT_EQ(I::openblas_threads(), 3);
+  ASSERT_EQ(I::openmp_max_active_levels(), 2);
   Eigen::SparseMatrix<double> A(2000, 2000);
   A.setIdentity();
-  namespace I = SSP::internal;
-  const int blas_before = I::openblas_threads(), levels_before = I::openmp_max_active_levels();
-  // OpenBLAS is this build's BLAS (libopenblas0-pthread, installed by the setup): more than one
-  // thread on a machine with several cores unless OPENBLAS_NUM_THREADS says otherwise
   SSP::Cholmod_solver_traits<> single;
   EXPECT_TRUE(single.single_threaded());
   ASSERT_TRUE(single.analyze_pattern(A));
   ASSERT_TRUE(single.factorize(A));
-  if(blas_before > 0) EXPECT_EQ(single.blas_threads_of_last_factorization(), 1);
-  EXPECT_EQ(I::openblas_threads(), blas_before);
-  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
+  EXPECT_EQ(single.blas_threads_of_last_factorization(), 1);
+  EXPECT_EQ(I::openblas_threads(), 3);
+  EXPECT_EQ(I::openmp_max_active_levels(), 2);
   Threaded threaded;
   EXPECT_FALSE(threaded.single_threaded());
   ASSERT_TRUE(threaded.analyze_pattern(A));
   ASSERT_TRUE(threaded.factorize(A));
-  EXPECT_EQ(threaded.blas_threads_of_last_factorization(), blas_before);
+  EXPECT_EQ(threaded.blas_threads_of_last_factorization(), 3);
   {
-    // inside the scope: one thread for both libraries (when present)
     I::Single_threaded_blas_scope scope;
-    if(blas_before > 0) EXPECT_EQ(I::openblas_threads(), 1);
-    if(levels_before >= 0) EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    EXPECT_EQ(I::openblas_threads(), 1);
+    EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    {
+      I::Single_threaded_blas_scope nested;  // already single: restores nothing of its own
+      EXPECT_EQ(I::openblas_threads(), 1);
+    }
+    EXPECT_EQ(I::openblas_threads(), 1);
+    EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    I::Single_threaded_blas_scope inactive(false);
+    EXPECT_EQ(I::openblas_threads(), 1);
   }
-  EXPECT_EQ(I::openblas_threads(), blas_before);
-  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
+  EXPECT_EQ(I::openblas_threads(), 3);
+  EXPECT_EQ(I::openmp_max_active_levels(), 2);
+  c.openblas_set_num_threads(blas_original);
+  c.omp_set_max_active_levels(levels_original);
 }
 #endif
 
