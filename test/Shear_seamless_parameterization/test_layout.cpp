@@ -14,6 +14,7 @@
 #include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
+#include <CGAL/Shear_seamless_parameterization/Subspace_problem.h>
 #include <CGAL/Shear_seamless_parameterization/distortion.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize_components.h>
@@ -323,7 +324,8 @@ TEST(Newton_optimizer, cholmod_and_ldlt_give_the_same_iterates)
 
 // The traits' calls run single-threaded by default (OpenMP regions and OpenBLAS kernels on the
 // calling thread) and restore the process's settings after; `set_single_threaded(false)` leaves
-// the threads alone. Both give the same iterates.
+// the threads alone. Both give the same iterates. The setup installs OpenBLAS (pthreads) and
+// CHOLMOD links libgomp: both controls must be found.
 TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
 {
   struct Threaded : SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS>
@@ -331,34 +333,94 @@ TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
     Threaded() { set_single_threaded(false); }
   };
   expect_same_iterates_as_ldlt<Threaded>();
+  namespace I = SSP::internal;
+  const I::Thread_controls& c = I::Thread_controls::instance();
+  ASSERT_TRUE(c.has_openblas());
+  ASSERT_TRUE(c.has_openmp());
+  const int blas_original = I::openblas_threads(), levels_original = I::openmp_max_active_levels();
+  // settings a caller may have, other than the defaults
+  c.openblas_set_num_threads(3);
+  c.omp_set_max_active_levels(2);
+  ASSERT_EQ(I::openblas_threads(), 3);
+  ASSERT_EQ(I::openmp_max_active_levels(), 2);
   Eigen::SparseMatrix<double> A(2000, 2000);
   A.setIdentity();
-  namespace I = SSP::internal;
-  const int blas_before = I::openblas_threads(), levels_before = I::openmp_max_active_levels();
-  // OpenBLAS is this build's BLAS (libopenblas0-pthread, installed by the setup): more than one
-  // thread on a machine with several cores unless OPENBLAS_NUM_THREADS says otherwise
   SSP::Cholmod_solver_traits<> single;
   EXPECT_TRUE(single.single_threaded());
   ASSERT_TRUE(single.analyze_pattern(A));
   ASSERT_TRUE(single.factorize(A));
-  if(blas_before > 0) EXPECT_EQ(single.blas_threads_of_last_factorization(), 1);
-  EXPECT_EQ(I::openblas_threads(), blas_before);
-  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
+  EXPECT_EQ(single.blas_threads_of_last_factorization(), 1);
+  EXPECT_EQ(I::openblas_threads(), 3);
+  EXPECT_EQ(I::openmp_max_active_levels(), 2);
   Threaded threaded;
   EXPECT_FALSE(threaded.single_threaded());
   ASSERT_TRUE(threaded.analyze_pattern(A));
   ASSERT_TRUE(threaded.factorize(A));
-  EXPECT_EQ(threaded.blas_threads_of_last_factorization(), blas_before);
+  EXPECT_EQ(threaded.blas_threads_of_last_factorization(), 3);
   {
-    // inside the scope: one thread for both libraries (when present)
     I::Single_threaded_blas_scope scope;
-    if(blas_before > 0) EXPECT_EQ(I::openblas_threads(), 1);
-    if(levels_before >= 0) EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    EXPECT_EQ(I::openblas_threads(), 1);
+    EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    {
+      I::Single_threaded_blas_scope nested;  // already single: restores nothing of its own
+      EXPECT_EQ(I::openblas_threads(), 1);
+    }
+    EXPECT_EQ(I::openblas_threads(), 1);
+    EXPECT_EQ(I::openmp_max_active_levels(), 0);
+    I::Single_threaded_blas_scope inactive(false);
+    EXPECT_EQ(I::openblas_threads(), 1);
   }
-  EXPECT_EQ(I::openblas_threads(), blas_before);
-  EXPECT_EQ(I::openmp_max_active_levels(), levels_before);
+  EXPECT_EQ(I::openblas_threads(), 3);
+  EXPECT_EQ(I::openmp_max_active_levels(), 2);
+  c.openblas_set_num_threads(blas_original);
+  c.omp_set_max_active_levels(levels_original);
 }
 #endif
+
+// The objectives on one Seamless_problem share its Assembly_pattern, and a Subspace_problem
+// given another's reduction (same pattern, same N) evaluates bit-identically to one that built
+// its own; with another N the shared one is not taken.
+TEST(Subspace_problem, shared_reduction_gives_the_same_derivatives)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 20, 8);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  SSP::Seamless_objective<Mesh, Energy> a(*r.problem, Energy({10., 1.}));
+  SSP::Seamless_objective<Mesh, SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy>> b(
+      *r.problem, SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy>({1.}));
+  EXPECT_EQ(&a.pattern(), &b.pattern());
+  EXPECT_EQ(r.problem->assembly_pattern().get(), r.problem->assembly_pattern().get());
+  // a subspace: the first two unknowns equal (y0 = y1), the others free
+  const Eigen::Index n = Eigen::Index(r.problem->dimension());
+  SSP::Linear_subspace sub;
+  std::vector<Eigen::Triplet<double>> t;
+  t.emplace_back(0, 0, 1.);
+  t.emplace_back(1, 0, 1.);
+  for(Eigen::Index i = 2; i < n; ++i) t.emplace_back(int(i), int(i - 1), 1.);
+  sub.N.resize(n, n - 1);
+  sub.N.setFromTriplets(t.begin(), t.end());
+  sub.free.push_back(0);
+  for(Eigen::Index i = 2; i < n; ++i) sub.free.push_back(i);
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> own(a, sub);
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> shared(a, sub, own.reduction());
+  EXPECT_EQ(shared.reduction().get(), own.reduction().get());
+  const Eigen::VectorXd z = sub.z(r.y);
+  Eigen::VectorXd g1, g2;
+  Eigen::SparseMatrix<double> H1, H2;
+  const double e1 = own.evaluate(z, g1, H1, SSP::Eigenvalue_filter::Clamp, 0.);
+  const double e2 = shared.evaluate(z, g2, H2, SSP::Eigenvalue_filter::Clamp, 0.);
+  EXPECT_EQ(e1, e2);
+  EXPECT_EQ((g1 - g2).norm(), 0.);
+  EXPECT_EQ(Eigen::MatrixXd(H1 - H2).norm(), 0.);
+  EXPECT_GT(H1.norm(), 0.);
+  // another N of the same shape (y0 = -y1): not shared
+  SSP::Linear_subspace other = sub;
+  other.N.coeffRef(1, 0) = -1.;
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> refused(a, other, own.reduction());
+  EXPECT_NE(refused.reduction().get(), own.reduction().get());
+}
 
 TEST(Newton_optimizer, llt_and_default_traits_give_the_same_iterates)
 {

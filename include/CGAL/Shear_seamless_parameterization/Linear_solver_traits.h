@@ -146,7 +146,8 @@ enum class Cholmod_ordering
 /// OpenMP regions of a compiled-in team of 4 threads and OpenBLAS threads each dense kernel,
 /// and the supernodes of a surface mesh are too small to gain from it (horse.ply, 97k faces,
 /// 2 cores: the layout 11.7 -> 8.6 s, Newton 8.2 -> 6.2 s single-threaded). The caller's
-/// OpenMP and OpenBLAS settings are restored after each call. `set_single_threaded(false)`
+/// OpenMP and OpenBLAS settings are restored after each call (OpenBLAS's thread count is
+/// process-wide: two threads factorizing at once may see each other's setting). `set_single_threaded(false)`
 /// (e.g. in the constructor of a derived class, since the optimizer default-constructs its
 /// solver) leaves the threads to the libraries' own settings.
 /// \tparam Ordering the fill-reducing ordering, chosen once in the symbolic analysis
@@ -232,6 +233,16 @@ public:
   }
   /// whether the supernodal (CHOLMOD) factorization was chosen
   bool uses_cholmod() const { return m_cholmod; }
+  /// whether CHOLMOD's calls run single-threaded (default: true; see
+  /// `Cholmod_solver_traits::set_single_threaded()`; no effect without CHOLMOD)
+  void set_single_threaded(bool single)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    m_supernodal.set_single_threaded(single);
+#else
+    (void)single;
+#endif
+  }
 
   /// chooses the solver by the size of `A` and analyzes the pattern
   bool analyze_pattern(const Matrix& A)

@@ -158,6 +158,7 @@ public:
   /// on this problem (and on its copies: the problem is immutable). Thread-safe.
   std::shared_ptr<const Assembly_pattern> assembly_pattern() const
   {
+    if(!m_pattern_cache) return Assembly_pattern::build(*this);  // a moved-from problem
     std::lock_guard<std::mutex> lock(m_pattern_cache->mutex);
     if(!m_pattern_cache->pattern) m_pattern_cache->pattern = Assembly_pattern::build(*this);
     return m_pattern_cache->pattern;

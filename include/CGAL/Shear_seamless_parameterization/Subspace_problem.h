@@ -40,11 +40,27 @@ inline Eigen::SparseMatrix<double> lower_part(const Eigen::SparseMatrix<double>&
 // horse.ply, 0.5 s per build).
 struct Subspace_reduction
 {
+  typedef Eigen::SparseMatrix<double> Matrix;
   struct Plan_entry { Eigen::Index from, to; double c; };
-  Eigen::SparseMatrix<double> Nt, pattern;
+  Matrix Nt, pattern;
   std::vector<Plan_entry> plan;
-  Eigen::Index source_rows = 0, source_nonzeros = 0;  // of P
   Eigen::Index plan_nonzeros = 0;
+  Matrix source_pattern, N;  // P (its structure) and N, to check a reuse
+
+  // whether it was built for pattern P (same structure) and this N (same entries): O(nnz)
+  bool matches(const Matrix& P, const Matrix& other_N) const
+  {
+    return same_structure(P, source_pattern) && same_structure(other_N, N) &&
+           std::equal(N.valuePtr(), N.valuePtr() + N.nonZeros(), other_N.valuePtr());
+  }
+  static bool same_structure(const Matrix& a, const Matrix& b)
+  {
+    if(a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros() || !a.isCompressed() ||
+       !b.isCompressed())
+      return false;
+    return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+  }
 };
 
 } // namespace internal
@@ -64,24 +80,25 @@ public:
   typedef Eigen::VectorXd Vector;
 
   /// wraps `problem` (kept by reference) on `subspace` (kept by reference). `shared`: the
-  /// reduction of another `Subspace_problem` on the same subspace (its `reduction()`), used
-  /// when it was built for a pattern of the same size as `problem`'s (an objective with other
-  /// energies on the same `Seamless_problem`), else ignored
+  /// reduction of another `Subspace_problem` (its `reduction()`), used when it was built for the
+  /// same pattern and the same `N` (an objective with other energies on the same
+  /// `Seamless_problem` and subspace; checked entry by entry), else ignored
   Subspace_problem(Problem& problem, const Linear_subspace& subspace,
                    std::shared_ptr<const internal::Subspace_reduction> shared = nullptr)
     : m_problem(problem), m_subspace(subspace)
   {
     const Matrix& P = problem.pattern();
-    if(shared && shared->source_rows == P.rows() && shared->source_nonzeros == P.nonZeros() &&
-       shared->Nt.cols() == subspace.N.rows() && shared->Nt.rows() == subspace.N.cols())
+    if(shared && shared->matches(P, subspace.N))
     {
       m_reduction = std::move(shared);
       return;
     }
     auto r = std::make_shared<internal::Subspace_reduction>();
     r->Nt = subspace.N.transpose();
-    r->source_rows = P.rows();
-    r->source_nonzeros = P.nonZeros();
+    r->source_pattern = P;
+    r->source_pattern.makeCompressed();
+    r->N = subspace.N;
+    r->N.makeCompressed();
     m_building = r.get();
     Matrix ones = P;
     for(Eigen::Index k = 0; k < ones.nonZeros(); ++k) ones.valuePtr()[k] = 1.;

@@ -15,14 +15,16 @@
 //
 // The scope below makes the calls inside it single-threaded and restores the caller's settings
 // after: OpenMP's max-active-levels set to 0 (every parallel region runs on one thread; the
-// num_threads clause cannot override it) and OpenBLAS's thread count set to 1. Both libraries
+// num_threads clause cannot override it) and, for OpenBLAS's pthreads build, its thread count
+// set to 1 (its OpenMP build is serialized by the first; its openblas_set_num_threads would
+// change the caller's omp_set_num_threads and reallocate its buffers). Both libraries
 // are reached through the symbols the process already has loaded (CHOLMOD depends on libgomp
 // and on the BLAS), looked up at run time, so nothing is linked for it and a program without
 // them (another BLAS, no OpenMP) is left as it is.
 
-#if defined(__unix__) && __has_include(<dlfcn.h>)
+#if (defined(__unix__) || defined(__APPLE__)) && __has_include(<dlfcn.h>)
 #include <dlfcn.h>
-#define CGAL_SSP_HAS_DLSYM 1
+#define CGAL_SSP_INTERNAL_HAS_DLSYM 1
 #endif
 
 namespace CGAL {
@@ -38,6 +40,7 @@ struct Thread_controls
   Get_int omp_get_max_active_levels = nullptr;
   Set_int openblas_set_num_threads = nullptr;
   Get_int openblas_get_num_threads = nullptr;
+  Get_int openblas_get_parallel = nullptr;  // 0 sequential, 1 pthreads, 2 OpenMP
 
   static const Thread_controls& instance()
   {
@@ -45,21 +48,28 @@ struct Thread_controls
     return controls;
   }
   bool has_openmp() const { return omp_set_max_active_levels != nullptr && omp_get_max_active_levels != nullptr; }
-  bool has_openblas() const { return openblas_set_num_threads != nullptr && openblas_get_num_threads != nullptr; }
+  /// OpenBLAS with its own (pthreads) threads, whose count is set here
+  bool has_openblas() const
+  {
+    return openblas_set_num_threads != nullptr && openblas_get_num_threads != nullptr &&
+           openblas_get_parallel != nullptr && openblas_get_parallel() == 1;
+  }
 
 private:
   Thread_controls()
   {
-#if defined(CGAL_SSP_HAS_DLSYM)
+#if defined(CGAL_SSP_INTERNAL_HAS_DLSYM)
     omp_set_max_active_levels = reinterpret_cast<Set_int>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
     omp_get_max_active_levels = reinterpret_cast<Get_int>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
     openblas_set_num_threads = reinterpret_cast<Set_int>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
     openblas_get_num_threads = reinterpret_cast<Get_int>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    openblas_get_parallel = reinterpret_cast<Get_int>(dlsym(RTLD_DEFAULT, "openblas_get_parallel"));
 #endif
   }
 };
 
-// The number of threads OpenBLAS would use now (0 when OpenBLAS is not in the process).
+// The number of threads OpenBLAS would use now (0 when OpenBLAS, pthreads build, is not in the
+// process).
 inline int openblas_threads()
 {
   const Thread_controls& c = Thread_controls::instance();
@@ -74,8 +84,9 @@ inline int openmp_max_active_levels()
 }
 
 // While it lives (when `active`), OpenMP parallel regions and OpenBLAS kernels run on the
-// calling thread only; the caller's settings come back at its end. Not meant for concurrent
-// use from several threads (the settings are process-wide in OpenBLAS).
+// calling thread only; the caller's settings come back at its end. Not for concurrent use from
+// several threads: OpenBLAS's count is process-wide (two threads factorizing at once may see
+// each other's setting), and libgomp before GCC 11 keeps max-active-levels process-wide too.
 class Single_threaded_blas_scope
 {
 public:
@@ -111,5 +122,7 @@ private:
 } // namespace internal
 } // namespace Shear_seamless_parameterization
 } // namespace CGAL
+
+#undef CGAL_SSP_INTERNAL_HAS_DLSYM
 
 #endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTERNAL_SINGLE_THREADED_BLAS_H
