@@ -375,6 +375,52 @@ TEST(Cholmod_solver_traits, single_threaded_calls_restore_the_thread_settings)
   c.openblas_set_num_threads(blas_original);
   c.omp_set_max_active_levels(levels_original);
 }
+
+// Relaxed supernodes (the default) merge the factor's supernodes into fewer, larger ones with
+// explicit zeros: fewer supernodes, more stored entries, the same solution; `false` gives
+// CHOLMOD's own amalgamation. Default_solver_traits forwards the setting.
+TEST(Cholmod_solver_traits, relaxed_supernodes_are_fewer_and_solve_the_same_system)
+{
+  // the 5-point Laplacian of a 120 x 120 grid plus the identity (SPD, 14400 unknowns)
+  const int n = 120, N = n * n;
+  std::vector<Eigen::Triplet<double>> t;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+    {
+      const int k = i * n + j;
+      t.emplace_back(k, k, 5.);
+      if(i + 1 < n) t.emplace_back(k + n, k, -1.);
+      if(j + 1 < n) t.emplace_back(k + 1, k, -1.);
+    }
+  Eigen::SparseMatrix<double> A(N, N);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd b(N);
+  for(int k = 0; k < N; ++k) b[k] = std::sin(0.37 * k) + 0.5;
+  SSP::Cholmod_solver_traits<SSP::Cholmod_ordering::METIS> relaxed, own;
+  EXPECT_TRUE(relaxed.relaxed_supernodes());
+  own.set_relaxed_supernodes(false);
+  EXPECT_FALSE(own.relaxed_supernodes());
+  EXPECT_EQ(relaxed.supernode_count(), 0u);
+  Eigen::VectorXd x_relaxed, x_own;
+  ASSERT_TRUE(relaxed.analyze_pattern(A) && relaxed.factorize(A) && relaxed.solve(b, x_relaxed));
+  ASSERT_TRUE(own.analyze_pattern(A) && own.factorize(A) && own.solve(b, x_own));
+  EXPECT_GT(own.supernode_count(), 0u);
+  EXPECT_LT(10 * relaxed.supernode_count(), 8 * own.supernode_count());  // at least 20% fewer
+  EXPECT_GT(relaxed.factor_entries(), own.factor_entries());
+  EXPECT_LT((A.selfadjointView<Eigen::Lower>() * x_relaxed - b).norm(), 1e-10 * b.norm());
+  EXPECT_LT((x_relaxed - x_own).norm(), 1e-10 * x_own.norm());
+  // the setting applies at the next analysis
+  relaxed.set_relaxed_supernodes(false);
+  ASSERT_TRUE(relaxed.analyze_pattern(A));
+  EXPECT_EQ(relaxed.supernode_count(), own.supernode_count());
+  // forwarded by the default traits (which choose CHOLMOD at this size)
+  SSP::Default_solver_traits d;
+  d.set_relaxed_supernodes(false);
+  Eigen::VectorXd x_default;
+  ASSERT_TRUE(d.analyze_pattern(A) && d.factorize(A) && d.solve(b, x_default));
+  EXPECT_TRUE(d.uses_cholmod());
+  EXPECT_LT((x_default - x_own).norm(), 1e-10 * x_own.norm());
+}
 #endif
 
 // The objectives on one Seamless_problem share its Assembly_pattern, and a Subspace_problem

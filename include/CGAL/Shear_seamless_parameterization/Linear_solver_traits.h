@@ -12,6 +12,7 @@
 #include <Eigen/Sparse>
 
 #if defined(CGAL_SSP_USE_CHOLMOD)
+#include <CGAL/Shear_seamless_parameterization/internal/cholmod_supernodes.h>
 #include <CGAL/Shear_seamless_parameterization/internal/single_threaded_blas.h>
 #include <Eigen/CholmodSupport>
 #endif
@@ -155,9 +156,9 @@ enum class Cholmod_ordering
 /// \cgalModels `NewtonSolverTraits`
 template <Cholmod_ordering Ordering = Cholmod_ordering::Default>
 class Cholmod_solver_traits
-  : public internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
+  : public internal::Eigen_factorization<internal::Supernodal_llt<double>>
 {
-  typedef internal::Eigen_factorization<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>> Base;
+  typedef internal::Eigen_factorization<internal::Supernodal_llt<double>> Base;
 
 public:
   /// creates it and sets the ordering
@@ -175,10 +176,25 @@ public:
   /// the number of threads OpenBLAS was set to during the last `factorize()` (0: OpenBLAS is
   /// not the BLAS of this process, or nothing was factorized yet)
   int blas_threads_of_last_factorization() const { return m_blas_threads; }
+  /// whether the symbolic analysis merges the supernodes of the factor into larger ones than
+  /// CHOLMOD's defaults do (default: true): up to 16 columns always, up to 64 with at most 20%
+  /// explicit zeros, up to 128 with 10%. CHOLMOD 5 runs small loops of each supernode in an
+  /// OpenMP region, and each region costs a system call even on one thread: with fewer
+  /// supernodes a Newton iteration of horse.ply (97k faces) factorizes in 0.21 instead of
+  /// 0.29 s. `false`: CHOLMOD's own settings. Takes effect at the next `analyze_pattern()`.
+  void set_relaxed_supernodes(bool relaxed) { m_relaxed = relaxed; }
+  /// see `set_relaxed_supernodes()`
+  bool relaxed_supernodes() const { return m_relaxed; }
+  /// the number of supernodes of the factor of the last analysis (0 before one)
+  std::size_t supernode_count() const { return this->m_solver.supernode_count(); }
+  /// the entries the factor stores, explicit zeros of the merged supernodes included (0 before
+  /// an analysis)
+  std::size_t factor_entries() const { return this->m_solver.factor_entries(); }
 
-  /// analyzes the pattern of `A` (the fill-reducing ordering)
+  /// analyzes the pattern of `A` (the fill-reducing ordering and the supernodes)
   bool analyze_pattern(const Matrix& A)
   {
+    internal::set_supernode_amalgamation(this->m_solver.cholmod(), m_relaxed);
     internal::Single_threaded_blas_scope scope(m_single_threaded);
     return Base::analyze_pattern(A);
   }
@@ -198,6 +214,7 @@ public:
 
 private:
   bool m_single_threaded = true;
+  bool m_relaxed = true;
   int m_blas_threads = 0;
 };
 #endif
@@ -205,14 +222,15 @@ private:
 /// \ingroup PkgShearSeamlessParameterizationSolver
 /// The default model of `NewtonSolverTraits`: the faster of the above for the size at hand,
 /// chosen in `analyze_pattern()`. Measured on 2 cores with OpenBLAS, seconds per Newton
-/// iteration of the pipeline (10 shear + iso), LDLT (AMD) vs CHOLMOD supernodal (METIS, single-
-/// threaded): elephant 5.6k faces 0.024 vs 0.030, fertility 9k 0.056 vs 0.055, fandisk 12.9k
-/// 0.105 vs 0.080, camelhead 22.7k 0.18 vs 0.12; with the hinge terms of the smoothness energy
-/// (about 15 entries per row) elephant 0.13 vs 0.12, fertility 0.28 vs 0.17, fandisk 0.47 vs
-/// 0.26. One factorization alone (`benchmark_phases`): camelhead 0.13 vs 0.06, camelhead
-/// subdivided 90.8k 1.65 vs 0.47. (Before CHOLMOD ran single-threaded the crossing was at
-/// 60k unknowns: its threads cost more than they gained on this machine.)
-/// So CHOLMOD with METIS (when available) where `prefers_supernodal()`, LDLT otherwise.
+/// iteration of the pipeline (10 shear + iso) in the solves, LDLT (AMD) vs CHOLMOD supernodal
+/// (METIS, single-threaded, relaxed supernodes): elephant 5.6k faces 0.007 vs 0.010, knot1
+/// 6.4k 0.015 vs 0.013, holes 8.3k 0.013 vs 0.014, fertility 9k 0.027 vs 0.019,
+/// mech-holes-shark 10.2k 0.034 vs 0.024, fandisk 12.9k 0.043 vs 0.021, mannequin-devil
+/// 25.9k 0.057 vs 0.042, beetle 38.7k 0.108 vs 0.079; with the hinge terms of the smoothness
+/// energy (about 15 entries per row) rocker-arm 5k 0.031 vs 0.015, knot1 0.037 vs 0.018.
+/// (The crossing was at 60k unknowns while CHOLMOD ran threaded, at 10k with CHOLMOD's own
+/// supernodes.) So CHOLMOD with METIS (when available) where `prefers_supernodal()`, LDLT
+/// otherwise.
 ///
 /// \cgalModels `NewtonSolverTraits`
 class Default_solver_traits
@@ -224,7 +242,7 @@ public:
   typedef Eigen::VectorXd Vector;
 
   /// the number of unknowns from which the supernodal factorization is used
-  static Eigen::Index threshold() { return 10000; }
+  static Eigen::Index threshold() { return 8000; }
   /// whether the supernodal factorization is chosen for `A`: from `threshold()` unknowns on,
   /// or for dense patterns (hinge terms: 15 entries per row) from 50k non-zeros on
   static bool prefers_supernodal(const Matrix& A)
@@ -241,6 +259,16 @@ public:
     m_supernodal.set_single_threaded(single);
 #else
     (void)single;
+#endif
+  }
+
+  /// see `Cholmod_solver_traits::set_relaxed_supernodes()` (no effect without CHOLMOD)
+  void set_relaxed_supernodes(bool relaxed)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    m_supernodal.set_relaxed_supernodes(relaxed);
+#else
+    (void)relaxed;
 #endif
   }
 

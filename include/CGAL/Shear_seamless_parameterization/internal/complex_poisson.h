@@ -23,6 +23,7 @@
 
 #include <Eigen/Sparse>
 #if defined(CGAL_SSP_USE_CHOLMOD)
+#include <CGAL/Shear_seamless_parameterization/internal/cholmod_supernodes.h>
 #include <CGAL/Shear_seamless_parameterization/internal/single_threaded_blas.h>
 #include <Eigen/CholmodSupport>
 #endif
@@ -138,6 +139,7 @@ public:
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_METIS;
     c.postorder = 1;
+    set_supernode_amalgamation(c, true);  // see cholmod_supernodes.h
 #endif
   }
 
