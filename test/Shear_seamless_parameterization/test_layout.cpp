@@ -438,12 +438,14 @@ TEST(Subspace_problem, shared_reduction_gives_the_same_derivatives)
       *r.problem, SSP::Weighted_sum<SSP::Symmetric_Dirichlet_energy>({1.}));
   EXPECT_EQ(&a.pattern(), &b.pattern());
   EXPECT_EQ(r.problem->assembly_pattern().get(), r.problem->assembly_pattern().get());
-  // a subspace: the first two unknowns equal (y0 = y1), the others free
+  // a subspace: the first two unknowns in the layout's ratio (y1 = c y0), the others free, so
+  // that the layout is in it (a point of finite energy)
   const Eigen::Index n = Eigen::Index(r.problem->dimension());
+  ASSERT_NE(r.y[0], 0.);
   SSP::Linear_subspace sub;
   std::vector<Eigen::Triplet<double>> t;
   t.emplace_back(0, 0, 1.);
-  t.emplace_back(1, 0, 1.);
+  t.emplace_back(1, 0, r.y[1] / r.y[0]);
   for(Eigen::Index i = 2; i < n; ++i) t.emplace_back(int(i), int(i - 1), 1.);
   sub.N.resize(n, n - 1);
   sub.N.setFromTriplets(t.begin(), t.end());
@@ -457,15 +459,68 @@ TEST(Subspace_problem, shared_reduction_gives_the_same_derivatives)
   Eigen::SparseMatrix<double> H1, H2;
   const double e1 = own.evaluate(z, g1, H1, SSP::Eigenvalue_filter::Clamp, 0.);
   const double e2 = shared.evaluate(z, g2, H2, SSP::Eigenvalue_filter::Clamp, 0.);
+  ASSERT_TRUE(std::isfinite(e1));
   EXPECT_EQ(e1, e2);
   EXPECT_EQ((g1 - g2).norm(), 0.);
   EXPECT_EQ(Eigen::MatrixXd(H1 - H2).norm(), 0.);
   EXPECT_GT(H1.norm(), 0.);
-  // another N of the same shape (y0 = -y1): not shared
+  // another N of the same shape (y1 = -c y0): not shared
   SSP::Linear_subspace other = sub;
-  other.N.coeffRef(1, 0) = -1.;
+  other.N.coeffRef(1, 0) = -other.N.coeff(1, 0);
   SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> refused(a, other, own.reduction());
   EXPECT_NE(refused.reduction().get(), own.reduction().get());
+}
+
+// A subspace whose rows of N are long (every y also moves with six shared z's, like wedges
+// whose expressions run through many crossing iso-lines): the one-pass plan would be too large,
+// the reduction takes two passes through N^T H. Its N^T H N is the dense product's, with the
+// projected and the exact Hessian, and a shared reduction gives the same.
+TEST(Subspace_problem, two_pass_reduction_of_long_rows_is_the_dense_product)
+{
+  Mesh m;
+  ssp_test::make_torus(m, 3., 1., 30, 10);
+  Layout_run r(m);
+  ASSERT_EQ(r.code, SSP::OK);
+  typedef SSP::Weighted_sum<SSP::Shear_energy, SSP::Symmetric_Dirichlet_energy> Energy;
+  SSP::Seamless_objective<Mesh, Energy> objective(*r.problem, Energy({10., 1.}));
+  const Eigen::Index n = Eigen::Index(r.problem->dimension()), shared = 6, d = n + shared;
+  SSP::Linear_subspace sub;
+  std::vector<Eigen::Triplet<double>> t;
+  for(Eigen::Index i = 0; i < n; ++i)
+  {
+    t.emplace_back(int(i), int(shared + i), 1.);
+    for(Eigen::Index c = 0; c < shared; ++c) t.emplace_back(int(i), int(c), 0.01 * double((i + 3 * c) % 7) - 0.03);
+  }
+  sub.N.resize(n, d);
+  sub.N.setFromTriplets(t.begin(), t.end());
+  sub.N.prune(0.);
+  for(Eigen::Index i = 0; i < n; ++i) sub.free.push_back(i);
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> reduced(objective, sub);
+  ASSERT_TRUE(reduced.reduction()->plan.empty());
+  ASSERT_FALSE(reduced.reduction()->to_M.empty());
+  ASSERT_FALSE(reduced.reduction()->from_M.empty());
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(d);
+  z.tail(n) = r.y;
+  const Eigen::VectorXd y = sub.y(z);
+  ASSERT_LT((y - r.y).norm(), 1e-12 * r.y.norm());
+  for(SSP::Eigenvalue_filter f : {SSP::Eigenvalue_filter::Clamp, SSP::Eigenvalue_filter::None})
+  {
+    Eigen::VectorXd g, gy;
+    Eigen::SparseMatrix<double> H, Hy;
+    const double e = reduced.evaluate(z, g, H, f, 0.);
+    const double ey = objective.evaluate(y, gy, Hy, f, 0.);
+    EXPECT_EQ(e, ey);
+    const Eigen::MatrixXd Nd(sub.N), Hyd = Eigen::MatrixXd(Hy).selfadjointView<Eigen::Lower>();
+    const Eigen::MatrixXd expected = Nd.transpose() * Hyd * Nd;
+    const Eigen::MatrixXd got = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>();
+    EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-11 * expected.cwiseAbs().maxCoeff());
+    EXPECT_LT((g - Nd.transpose() * gy).norm(), 1e-12 * (1. + gy.norm()));
+    // only the lower triangle is stored
+    for(Eigen::Index c = 0; c < H.outerSize(); ++c)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(H, c); it; ++it) ASSERT_GE(it.row(), it.col());
+  }
+  SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> again(objective, sub, reduced.reduction());
+  EXPECT_EQ(again.reduction().get(), reduced.reduction().get());
 }
 
 TEST(Newton_optimizer, llt_and_default_traits_give_the_same_iterates)

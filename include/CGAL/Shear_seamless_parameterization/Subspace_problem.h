@@ -15,7 +15,9 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -45,6 +47,11 @@ struct Subspace_reduction
   Matrix Nt, pattern;
   std::vector<Plan_entry> plan;
   Eigen::Index plan_nonzeros = 0;
+  // where `plan` would be too large (long rows of N): two passes through M = N^T H (H full) in
+  // its fixed pattern of `M_nonzeros` entries: `to_M` from H's lower entries into M, then
+  // `from_M` from M into the lower triangle of M N
+  std::vector<Plan_entry> to_M, from_M;
+  Eigen::Index M_nonzeros = 0;
   Matrix source_pattern, N;  // P (its structure) and N, to check a reuse
 
   // whether it was built for pattern P (same structure) and this N (same entries): O(nnz)
@@ -122,6 +129,8 @@ public:
   double evaluate(const Vector& z, Vector& gradient, Matrix& hessian, Eigenvalue_filter filter, double regularization)
   {
     const double e = m_problem.evaluate(m_subspace.y(z), m_g, m_H, filter, regularization);
+    // outside the domain (a flipped face of a barrier energy) the problem fills no derivatives
+    if(!(e < std::numeric_limits<double>::infinity())) return e;
     gradient = reduction_data().Nt * m_g;
     hessian = reduce(m_H);
     return e;
@@ -141,6 +150,7 @@ public:
       m_problem.evaluate(y, g_exact, m_H_exact, Eigenvalue_filter::None, regularization);
       e = m_problem.evaluate(y, m_g, m_H, filter, regularization);
     }
+    if(!(e < std::numeric_limits<double>::infinity())) return e;
     gradient = reduction_data().Nt * m_g;
     hessian = reduce(m_H);
     exact_hessian = reduce(m_H_exact);
@@ -188,7 +198,11 @@ private:
         for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
           size += double(N.outerIndexPtr()[H_pattern.innerIndexPtr()[k] + 1] - N.outerIndexPtr()[H_pattern.innerIndexPtr()[k]]) *
                   double(N.outerIndexPtr()[col + 1] - N.outerIndexPtr()[col]);
-      if(size > 4. * double(H_pattern.nonZeros()) + 1e5) return;
+      if(size > 4. * double(H_pattern.nonZeros()) + 1e5)
+      {
+        build_two_pass_plan(H_pattern, N, r);
+        return;
+      }
     }
     auto position = [&](int a, int b, Eigen::Index& at) {  // of (max, min) in reduced
       const int row = (std::max)(a, b), col = (std::min)(a, b);
@@ -219,6 +233,68 @@ private:
       }
   }
 
+  // The plan in two passes through M = N^T H: H's lower entry k at (i, j) is H_ij = H_ji, so
+  // it adds N_ia H_ij to M_aj and, off the diagonal, N_ja H_ij to M_ai; then M_aj adds
+  // M_aj N_jb to R_ab for a >= b. About nnz(H) r + nnz(M) r / 2 entries for rows of N of r
+  // entries, against nnz(H) r^2 for the one-pass plan. cheese.off, 5417 iso-line edges
+  // through 1310 cones: the general products took 0.1 s per Newton iteration.
+  void build_two_pass_plan(const Matrix& H_pattern, const Eigen::SparseMatrix<double, Eigen::RowMajor>& N,
+                           internal::Subspace_reduction& r)
+  {
+    const Eigen::Index n = H_pattern.rows();
+    // H full, each value the index of its lower entry (exact in a double below 2^53)
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(std::size_t(2 * H_pattern.nonZeros()));
+    for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
+      for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
+      {
+        const Eigen::Index i = H_pattern.innerIndexPtr()[k];
+        if(i < col) continue;
+        t.emplace_back(int(i), int(col), double(k));
+        if(i != col) t.emplace_back(int(col), int(i), double(k));
+      }
+    Matrix H_index(n, n);
+    H_index.setFromTriplets(t.begin(), t.end(), [](double a, double) { return a; });
+    t.clear();
+    t.shrink_to_fit();
+    // M's pattern: |N|^T |H| (no cancellation)
+    Matrix H_ones = H_index, Nt_abs = r.Nt;
+    for(Eigen::Index k = 0; k < H_ones.nonZeros(); ++k) H_ones.valuePtr()[k] = 1.;
+    for(Eigen::Index k = 0; k < Nt_abs.nonZeros(); ++k) Nt_abs.valuePtr()[k] = std::abs(Nt_abs.valuePtr()[k]);
+    Matrix M = Nt_abs * H_ones;
+    M.makeCompressed();
+    auto position = [](const Matrix& A, Eigen::Index row, Eigen::Index col, Eigen::Index& at) {
+      const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
+      const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
+      const int* pos = std::lower_bound(begin, end, int(row));
+      if(pos == end || *pos != int(row)) return false;
+      at = Eigen::Index(pos - A.innerIndexPtr());
+      return true;
+    };
+    std::vector<Plan_entry> to_M, from_M;
+    for(Eigen::Index j = 0; j < H_index.outerSize(); ++j)
+      for(Matrix::InnerIterator it(H_index, j); it; ++it)
+        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(N, it.row()); ia; ++ia)
+        {
+          Eigen::Index at = 0;
+          if(position(M, ia.col(), j, at)) to_M.push_back({Eigen::Index(it.value()), at, ia.value()});
+        }
+    const Matrix& reduced = r.pattern;
+    for(Eigen::Index j = 0; j < M.outerSize(); ++j)
+      for(Eigen::Index k = M.outerIndexPtr()[j]; k < M.outerIndexPtr()[j + 1]; ++k)
+      {
+        const Eigen::Index a = M.innerIndexPtr()[k];
+        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator jb(N, j); jb; ++jb)
+        {
+          Eigen::Index at = 0;
+          if(a >= jb.col() && position(reduced, a, jb.col(), at)) from_M.push_back({k, at, jb.value()});
+        }
+      }
+    r.to_M = std::move(to_M);
+    r.from_M = std::move(from_M);
+    r.M_nonzeros = M.nonZeros();
+  }
+
   // lower triangle of N^T H N, H given by its lower triangle, written into reduced's pattern
   Matrix reduce(const Matrix& H_lower) const
   {
@@ -232,6 +308,17 @@ private:
       for(Eigen::Index k = 0; k < out.nonZeros(); ++k) v[k] = 0.;
       const double* h = H_lower.valuePtr();
       for(const Plan_entry& e : plan) v[e.to] += e.c * h[e.from];
+      return out;
+    }
+    if(!r.to_M.empty() && H_lower.nonZeros() == r.plan_nonzeros && H_lower.isCompressed())
+    {
+      std::vector<double> m(std::size_t(r.M_nonzeros), 0.);
+      const double* h = H_lower.valuePtr();
+      for(const Plan_entry& e : r.to_M) m[std::size_t(e.to)] += e.c * h[e.from];
+      Matrix out = reduced;
+      double* v = out.valuePtr();
+      for(Eigen::Index k = 0; k < out.nonZeros(); ++k) v[k] = 0.;
+      for(const Plan_entry& e : r.from_M) v[e.to] += e.c * m[std::size_t(e.from)];
       return out;
     }
     const Matrix H = H_lower.template selfadjointView<Eigen::Lower>();
