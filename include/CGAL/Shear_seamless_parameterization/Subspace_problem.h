@@ -43,7 +43,8 @@ inline Eigen::SparseMatrix<double> lower_part(const Eigen::SparseMatrix<double>&
 struct Subspace_reduction
 {
   typedef Eigen::SparseMatrix<double> Matrix;
-  struct Plan_entry { Eigen::Index from, to; double c; };
+  // (int: the index type of Eigen's sparse matrices; 16 bytes an entry)
+  struct Plan_entry { int from, to; double c; };
   Matrix Nt, pattern;
   std::vector<Plan_entry> plan;
   Eigen::Index plan_nonzeros = 0;
@@ -227,8 +228,8 @@ private:
             const int a = int(ia.col()), b = int(jb.col());
             // a diagonal entry of H gives R_ab = R_ba: the lower one once (visited as (a, b) and (b, a))
             if(i == j && a < b) continue;
-            if(i != j && a == b) { if(position(a, b, at)) plan.push_back({k, at, 2. * c}); continue; }
-            if(position(a, b, at)) plan.push_back({k, at, c});
+            if(i != j && a == b) { if(position(a, b, at)) plan.push_back({int(k), int(at), 2. * c}); continue; }
+            if(position(a, b, at)) plan.push_back({int(k), int(at), c});
           }
       }
   }
@@ -277,7 +278,7 @@ private:
         for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(N, it.row()); ia; ++ia)
         {
           Eigen::Index at = 0;
-          if(position(M, ia.col(), j, at)) to_M.push_back({Eigen::Index(it.value()), at, ia.value()});
+          if(position(M, ia.col(), j, at)) to_M.push_back({int(it.value()), int(at), ia.value()});
         }
     const Matrix& reduced = r.pattern;
     for(Eigen::Index j = 0; j < M.outerSize(); ++j)
@@ -287,7 +288,7 @@ private:
         for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator jb(N, j); jb; ++jb)
         {
           Eigen::Index at = 0;
-          if(a >= jb.col() && position(reduced, a, jb.col(), at)) from_M.push_back({k, at, jb.value()});
+          if(a >= jb.col() && position(reduced, a, jb.col(), at)) from_M.push_back({int(k), int(at), jb.value()});
         }
       }
     r.to_M = std::move(to_M);
