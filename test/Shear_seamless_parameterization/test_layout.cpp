@@ -409,6 +409,7 @@ TEST(Cholmod_solver_traits, relaxed_supernodes_are_fewer_and_solve_the_same_syst
   EXPECT_GT(relaxed.factor_entries(), own.factor_entries());
   EXPECT_LT((A.selfadjointView<Eigen::Lower>() * x_relaxed - b).norm(), 1e-10 * b.norm());
   EXPECT_LT((x_relaxed - x_own).norm(), 1e-10 * x_own.norm());
+  const std::size_t relaxed_count = relaxed.supernode_count();
   // the setting applies at the next analysis
   relaxed.set_relaxed_supernodes(false);
   ASSERT_TRUE(relaxed.analyze_pattern(A));
@@ -419,6 +420,10 @@ TEST(Cholmod_solver_traits, relaxed_supernodes_are_fewer_and_solve_the_same_syst
   Eigen::VectorXd x_default;
   ASSERT_TRUE(d.analyze_pattern(A) && d.factorize(A) && d.solve(b, x_default));
   EXPECT_TRUE(d.uses_cholmod());
+  EXPECT_EQ(d.supernode_count(), own.supernode_count());
+  SSP::Default_solver_traits d_relaxed;
+  ASSERT_TRUE(d_relaxed.analyze_pattern(A));
+  EXPECT_EQ(d_relaxed.supernode_count(), relaxed_count);
   EXPECT_LT((x_default - x_own).norm(), 1e-10 * x_own.norm());
 }
 #endif
@@ -442,6 +447,7 @@ TEST(Subspace_problem, shared_reduction_gives_the_same_derivatives)
   // that the layout is in it (a point of finite energy)
   const Eigen::Index n = Eigen::Index(r.problem->dimension());
   ASSERT_NE(r.y[0], 0.);
+  ASSERT_NE(r.y[1], 0.);
   SSP::Linear_subspace sub;
   std::vector<Eigen::Triplet<double>> t;
   t.emplace_back(0, 0, 1.);
@@ -494,6 +500,7 @@ TEST(Subspace_problem, two_pass_reduction_of_long_rows_is_the_dense_product)
   sub.N.resize(n, d);
   sub.N.setFromTriplets(t.begin(), t.end());
   sub.N.prune(0.);
+  // (no y equals one of the shared z's: `free` lists the others only, z is set directly)
   for(Eigen::Index i = 0; i < n; ++i) sub.free.push_back(i);
   SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> reduced(objective, sub);
   ASSERT_TRUE(reduced.reduction()->plan.empty());
@@ -509,6 +516,7 @@ TEST(Subspace_problem, two_pass_reduction_of_long_rows_is_the_dense_product)
     Eigen::SparseMatrix<double> H, Hy;
     const double e = reduced.evaluate(z, g, H, f, 0.);
     const double ey = objective.evaluate(y, gy, Hy, f, 0.);
+    ASSERT_TRUE(std::isfinite(e));
     EXPECT_EQ(e, ey);
     const Eigen::MatrixXd Nd(sub.N), Hyd = Eigen::MatrixXd(Hy).selfadjointView<Eigen::Lower>();
     const Eigen::MatrixXd expected = Nd.transpose() * Hyd * Nd;
@@ -521,6 +529,11 @@ TEST(Subspace_problem, two_pass_reduction_of_long_rows_is_the_dense_product)
   }
   SSP::Subspace_problem<SSP::Seamless_objective<Mesh, Energy>> again(objective, sub, reduced.reduction());
   EXPECT_EQ(again.reduction().get(), reduced.reduction().get());
+  Eigen::VectorXd g1, g2;
+  Eigen::SparseMatrix<double> H1, H2;
+  reduced.evaluate(z, g1, H1, SSP::Eigenvalue_filter::Clamp, 0.);
+  again.evaluate(z, g2, H2, SSP::Eigenvalue_filter::Clamp, 0.);
+  EXPECT_EQ(Eigen::MatrixXd(H1 - H2).norm(), 0.);
 }
 
 TEST(Newton_optimizer, llt_and_default_traits_give_the_same_iterates)

@@ -143,7 +143,7 @@ enum class Cholmod_ordering
 /// (OpenBLAS, package libopenblas0-pthread); with the reference BLAS it is slower than
 /// `Eigen_LDLT_solver_traits`.
 ///
-/// By default its calls run on one thread: CHOLMOD 5 runs small loops of the factorization in
+/// By default its calls run on one thread: CHOLMOD (SuiteSparse 5.12) runs small loops of the factorization in
 /// OpenMP regions of a compiled-in team of 4 threads and OpenBLAS threads each dense kernel,
 /// and the supernodes of a surface mesh are too small to gain from it (horse.ply, 97k faces,
 /// 2 cores: the layout 11.7 -> 8.6 s, Newton 8.2 -> 6.2 s single-threaded). The caller's
@@ -177,8 +177,10 @@ public:
   /// not the BLAS of this process, or nothing was factorized yet)
   int blas_threads_of_last_factorization() const { return m_blas_threads; }
   /// whether the symbolic analysis merges the supernodes of the factor into larger ones than
-  /// CHOLMOD's defaults do (default: true): up to 16 columns always, up to 64 with at most 20%
-  /// explicit zeros, up to 128 with 10%. CHOLMOD 5 runs small loops of each supernode in an
+  /// CHOLMOD's defaults do (default: true): up to 16 columns always, up to 64 with fewer than
+  /// 80% explicit zeros, up to 128 with fewer than 20%, larger ones with fewer than 10%
+  /// (CHOLMOD's `nrelax` 16/64/128, `zrelax` 0.8/0.2/0.1; it is set at each analysis, over
+  /// what a derived class put into the `cholmod_common`). CHOLMOD runs small loops of each supernode in an
   /// OpenMP region, and each region costs a system call even on one thread: with fewer
   /// supernodes a Newton iteration of horse.ply (97k faces) factorizes in 0.21 instead of
   /// 0.29 s. `false`: CHOLMOD's own settings. Takes effect at the next `analyze_pattern()`.
@@ -270,6 +272,14 @@ public:
 #else
     (void)relaxed;
 #endif
+  }
+  /// the supernodes of the last analysis when CHOLMOD was chosen, else 0
+  std::size_t supernode_count() const
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    if(m_cholmod) return m_supernodal.supernode_count();
+#endif
+    return 0;
   }
 
   /// chooses the solver by the size of `A` and analyzes the pattern

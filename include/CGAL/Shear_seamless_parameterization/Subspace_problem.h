@@ -192,7 +192,7 @@ private:
     r.plan_nonzeros = H_pattern.nonZeros();
     const Eigen::SparseMatrix<double, Eigen::RowMajor> N(m_subspace.N);
     // a plan much larger than H (long rows of N: many crossing iso-lines through cones) costs
-    // more to build than the general products it saves: keep those
+    // more to build and to run than two passes through N^T H: build those instead
     {
       double size = 0.;
       for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
@@ -236,8 +236,8 @@ private:
 
   // The plan in two passes through M = N^T H: H's lower entry k at (i, j) is H_ij = H_ji, so
   // it adds N_ia H_ij to M_aj and, off the diagonal, N_ja H_ij to M_ai; then M_aj adds
-  // M_aj N_jb to R_ab for a >= b. About nnz(H) r + nnz(M) r / 2 entries for rows of N of r
-  // entries, against nnz(H) r^2 for the one-pass plan. cheese.off, 5417 iso-line edges
+  // M_aj N_jb to R_ab for a >= b. About 2 nnz(H) r + nnz(M) r / 2 entries for rows of N of r
+  // entries (H's lower triangle), against nnz(H) r^2 for the one-pass plan. cheese.off, 5417 iso-line edges
   // through 1310 cones: the general products took 0.1 s per Newton iteration.
   void build_two_pass_plan(const Matrix& H_pattern, const Eigen::SparseMatrix<double, Eigen::RowMajor>& N,
                            internal::Subspace_reduction& r)

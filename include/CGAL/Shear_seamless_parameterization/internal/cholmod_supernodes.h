@@ -21,9 +21,11 @@ namespace internal {
 
 // Sets how far the symbolic analysis merges fundamental supernodes (columns of L with nested
 // patterns) into larger ones that hold some explicit zeros: CHOLMOD's `nrelax`/`zrelax`.
-// Relaxed: a supernode of up to 16 columns is always merged, up to 64 with at most 20% zeros,
-// up to 128 with 10%, beyond with 10% (CHOLMOD: 4, 16 with 80%, 48 with 10%, 5%).
-// Why: Debian's CHOLMOD 5 enters an OpenMP region (a compiled-in team) for small loops of
+// CHOLMOD merges when the result has at most nrelax[0] columns, or at most nrelax[1] with
+// fewer than zrelax[0] of its entries zero, or at most nrelax[2] with fewer than zrelax[1],
+// or any size with fewer than zrelax[2]. Relaxed: 16 columns always, 64 with < 80% zeros,
+// 128 with < 20%, beyond with < 10% (CHOLMOD's: 4, 16 with 80%, 48 with 10%, 5%).
+// Why: Debian's CHOLMOD (3.0, SuiteSparse 5.12) enters an OpenMP region (a compiled-in team) for small loops of
 // every supernode; on one thread each region still ends in a futex wake-up (a system call),
 // and the supernodes of a surface mesh's Hessian are small and many. Fewer, larger supernodes
 // do fewer of them and more of the work in dense BLAS-3 kernels. Measured (2 cores, one
