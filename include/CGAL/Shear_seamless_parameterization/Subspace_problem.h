@@ -313,7 +313,10 @@ private:
     }
     if(!r.to_M.empty() && H_lower.nonZeros() == r.plan_nonzeros && H_lower.isCompressed())
     {
-      std::vector<double> m(std::size_t(r.M_nonzeros), 0.);
+      // M's values in a buffer kept between evaluations (cheese: some 8 MB, a fresh mapping
+      // and its page faults every Newton iteration otherwise)
+      std::vector<double>& m = m_M_values;
+      m.assign(std::size_t(r.M_nonzeros), 0.);
       const double* h = H_lower.valuePtr();
       for(const Plan_entry& e : r.to_M) m[std::size_t(e.to)] += e.c * h[e.from];
       Matrix out = reduced;
@@ -347,6 +350,7 @@ private:
   internal::Subspace_reduction* m_building = nullptr;
   Vector m_g;
   Matrix m_H, m_H_exact;
+  mutable std::vector<double> m_M_values;  // the two-pass reduction's M (see reduce())
 };
 
 } // namespace Shear_seamless_parameterization
