@@ -90,7 +90,8 @@ static void usage(std::ostream& out)
          "  --view D[,U]     look along direction D (with up vector U) instead of the default view\n"
          "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n"
          "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ);\n"
-         "                   the boundary edges are then iso-lines of the map too\n"
+         "                   the boundary edges are then iso-lines of the map too, and no cone has\n"
+         "                   index 3 (a quad vertex of valence 1; moved to a neighbour)\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
          "  --quads-target N about N quads (default 1000)\n"
          "  --quads-png F    a picture of the quad mesh (PNG): its edges on the surface, each quad in\n"
@@ -395,6 +396,8 @@ struct Program
     options.feature_iso_lines = features == "iso";
     // a quad mesh's boundary is made of quad edges: the map's boundary must be iso-lines
     options.boundary_iso_lines = !quads_obj.empty();
+    // and no cone of index 3 (a quad vertex of valence 1: sh1.stl's spikes)
+    if(!quads_obj.empty()) options.max_cone_index = 2;
     // the rounded map is re-optimized with the run's energy
     quad_options.optimization.regularizer = options.regularizer;
     quad_options.optimization.shear_weight = options.shear_weight;

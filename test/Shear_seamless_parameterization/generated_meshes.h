@@ -102,6 +102,45 @@ void make_cube(Mesh& m, int n)
   }
 }
 
+// A spindle: two cones of radius 1 and height `height` glued at their bases, `segments` vertices
+// per ring and `rings` rings from the rim to each tip. A tall one (height about 4) has tips of
+// angle sum near pi/2: cones of index 3 in a cross field (spikes, as in sh1.stl).
+template <class Mesh>
+void make_spindle(Mesh& m, int segments, int rings, double height)
+{
+  typedef typename Mesh::Point P;
+  typedef typename Mesh::Vertex_index V;
+  m.clear();
+  const V bottom = m.add_vertex(P(0, 0, -height));
+  std::vector<std::vector<V>> ring;
+  for(int k = 1; k < 2 * rings; ++k)
+  {
+    const double t = double(k) / rings - 1.;  // -1 (bottom tip) to 1 (top tip)
+    const double r = 1. - std::abs(t);
+    std::vector<V> vs;
+    for(int i = 0; i < segments; ++i)
+    {
+      const double a = 2 * M_PI * (i + 0.5 * (k % 2)) / segments;
+      vs.push_back(m.add_vertex(P(r * std::cos(a), r * std::sin(a), t * height)));
+    }
+    ring.push_back(vs);
+  }
+  const V top = m.add_vertex(P(0, 0, height));
+  for(int i = 0; i < segments; ++i)
+  {
+    const int j = (i + 1) % segments;
+    m.add_face(bottom, ring.front()[j], ring.front()[i]);
+    m.add_face(top, ring.back()[i], ring.back()[j]);
+  }
+  for(std::size_t k = 0; k + 1 < ring.size(); ++k)
+    for(int i = 0; i < segments; ++i)
+    {
+      const int j = (i + 1) % segments;
+      m.add_face(ring[k][i], ring[k][j], ring[k + 1][j]);
+      m.add_face(ring[k][i], ring[k + 1][j], ring[k + 1][i]);
+    }
+}
+
 } // namespace ssp_test
 
 #endif

@@ -654,6 +654,15 @@ case_shared_camelhead_flip_free() {
   grep -Eq '^\| iso\+shear \|.*\| 0 \|$' out.txt || fail "no flip-free row: $(cat out.txt)"
 }
 
+# sh1.stl's spikes make cones of index 3 (a quad vertex of valence 1): --quads caps the index at 2
+# (Parameterization_options::max_cone_index), without which every grid size was refused ("a cell
+# with a repeated vertex")
+case_shared_quads_on_sh1_with_spikes() {
+  "$P" "$SHARED/sh1.stl" --quiet --quads q.obj > out.txt || fail "--quads on sh1.stl failed: $(cat out.txt)"
+  grep -q '^quads .* genus 2, closed, manifold' out.txt || fail "no closed genus-2 quad mesh: $(cat out.txt)"
+  check_quad_obj q.obj -2 > /dev/null
+}
+
 case_shared_nonmanifold_is_refused_with_a_name() {
   if "$P" "$SHARED/nonmanifold/dragon_vrip_res4.ply" --quiet 2> err.txt; then fail "accepted"; fi
   grep -qi "non-manifold" err.txt || fail "not named: $(cat err.txt)"

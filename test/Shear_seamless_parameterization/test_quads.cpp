@@ -504,6 +504,70 @@ TEST(QuadPipeline, DemoElephantClosedGenusThree)
   EXPECT_EQ(c.grid.cones, 102u);
 }
 
+// Parameterization_options::max_cone_index on a spindle whose tips have angle sums near pi/2
+// (spikes, like sh1.stl's): the field gives them index 3, a quad vertex of valence 1 that no
+// polygon mesh holds, and the quantization refuses such a map naming it (it used to go through
+// every grid size and report "a cell with a repeated vertex"); with max_cone_index = 2 (what
+// ssp_parameterize --quads sets) a quarter turn moves from each tip to a neighbour, the map is
+// flip-free and its quad mesh valid, with valence 4 - index at every cone (2 at the tips)
+TEST(QuadPipeline, MaxConeIndexTwoGivesQuadsAtSpikes)
+{
+  for(int max_index : {3, 2})
+  {
+    Mesh m;
+    ssp_test::make_spindle(m, 16, 8, 4.);
+    SSP::Parameterization_options options;
+    options.max_cone_index = max_index;
+    UV_map uv = corner_uv(m);
+    SSP::Parameterization_report pr;
+    ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+    EXPECT_EQ(pr.flipped_faces, 0u);
+    const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+    int largest = 0, sum = 0;
+    for(vertex_descriptor v : m.vertices()) { largest = (std::max)(largest, cone[v]); sum += cone[v]; }
+    EXPECT_EQ(sum, 8);  // 4 chi
+    EXPECT_EQ(largest, max_index);
+    const vertex_descriptor tip(0);  // make_spindle's bottom tip
+    EXPECT_EQ(cone[tip], max_index);
+    EXPECT_EQ(cone_indices(m, uv)[0], max_index);  // the map realizes it
+    Mesh quads;
+    SSP::Integer_grid_options go;
+    go.target_quads = 300;
+    SSP::Quad_extraction_report qr;
+    const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &qr);
+    if(max_index == 3)
+    {
+      EXPECT_FALSE(g.ok);
+      EXPECT_EQ(g.attempts, 0);  // refused before any quantization
+      EXPECT_NE(g.message.find("cone of index 3"), std::string::npos) << g.message;
+      EXPECT_NE(g.message.find("max_cone_index = 2"), std::string::npos) << g.message;
+      EXPECT_EQ(quads.number_of_faces(), 0u);
+      continue;
+    }
+    ASSERT_TRUE(g.ok) << g.message;
+    EXPECT_TRUE(qr.manifold);
+    EXPECT_TRUE(qr.closed);
+    EXPECT_EQ(qr.genus, 0);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
+    std::size_t at_tip = 0;
+    for(std::size_t i = 0; i < qr.vertices; ++i)
+    {
+      if(qr.input_vertex[i] < 0) continue;
+      const vertex_descriptor v(Mesh::size_type(qr.input_vertex[i]));
+      EXPECT_EQ(qr.valence[i], 4 - cone[v]) << "quad vertex " << i;
+      at_tip += v == tip && qr.valence[i] == 2;
+    }
+    EXPECT_EQ(at_tip, 1u);
+  }
+  // out of range
+  Mesh m;
+  ssp_test::make_spindle(m, 16, 8, 4.);
+  SSP::Parameterization_options options;
+  options.max_cone_index = 4;
+  UV_map uv = corner_uv(m);
+  EXPECT_EQ(SSP::parameterize(m, uv, options), SSP::ERROR_WRONG_PARAMETER);
+}
+
 // Integer_grid_options::max_stiffening_rounds and stiffening_factor at one grid size where the
 // rounded map flips faces: no rounds, rounds with factor 1 (the same map again) and with the
 // default factor, which must leave fewer flipped faces. At that (coarse) size adjacent cones
@@ -699,8 +763,10 @@ TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
 
 // Integer_grid_options::max_untangling_rounds: on CGAL's holes.off (boundary iso-lines) at 1000
 // quads, one grid size, the rounded map still flips after the stiffening; untangled with its
-// integers fixed it is a flip-free integer-grid map at that size (its cells are not all
-// quads there: quad_mesh_from_seamless_map() goes on to a finer grid); one round is not enough
+// integers fixed it is flip-free at that size but winds vertices a full turn (UV angle sums
+// changed by 2 pi: why its cells were not all quads), which compute_integer_grid_map() refuses
+// (Integer_grid_report::wound_vertices; quad_mesh_from_seamless_map() goes on to a finer
+// grid); one round is not enough to untangle it
 TEST(QuadPipeline, UntanglingWithIntegersFixed)
 {
   Mesh m;
@@ -741,9 +807,13 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   EXPECT_EQ(none.untangling_rounds, 0);
   EXPECT_FALSE(one.ok);
   EXPECT_EQ(one.untangling_rounds, 1);
-  ASSERT_TRUE(untangled.ok) << untangled.message;
+  EXPECT_EQ(none.wound_vertices, 0u);
+  EXPECT_FALSE(untangled.ok);
   EXPECT_TRUE(untangled.untangled);
   EXPECT_EQ(untangled.flipped_faces, 0u);
+  EXPECT_GT(untangled.wound_vertices, 0u);
+  EXPECT_NE(untangled.message.find("winds " + std::to_string(untangled.wound_vertices) + " vertices"), std::string::npos)
+    << untangled.message;
   EXPECT_GT(untangled.untangling_rounds, 1);
   EXPECT_LE(untangled.untangling_rounds, 30);
   EXPECT_EQ(untangled.attempts, 1);

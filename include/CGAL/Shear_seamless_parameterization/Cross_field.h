@@ -339,6 +339,11 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
 /// boundary), an integer; cones are the vertices with a non-zero index. On a closed mesh the
 /// indices sum to `4 chi` (Poincaré-Hopf), and on a mesh with boundary too when the field is
 /// aligned with the boundary.
+///
+/// An interior index above `max_interior_index` (at most 3: index 4 is a cone angle of 0, which
+/// no layout realizes) and a boundary index above 1 are moved to neighbours, a quarter turn at a
+/// time, by changing matchings. A quad mesh needs `max_interior_index = 2`: a cone of index 3
+/// (cone angle pi/2, at a spike) would be a quad vertex of valence 1, which no polygon mesh holds.
 /// \tparam FaceAngleMap a `ReadablePropertyMap` from faces to `double`
 /// \tparam EdgeMatchingMap a `WritablePropertyMap` from edges to `int`
 /// \tparam VertexIndexMap a `WritablePropertyMap` from vertices to `int`
@@ -346,8 +351,10 @@ template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class V
 Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face_angle,
                                        EdgeMatchingMap matching, VertexIndexMap cone_index,
                                        Cross_field_statistics* statistics = nullptr,
-                                       bool cancel_adjacent_cones = true)
+                                       bool cancel_adjacent_cones = true,
+                                       int max_interior_index = 3)
 {
+  if(max_interior_index < 1 || max_interior_index > 3) return ERROR_WRONG_PARAMETER;
   const auto t0 = std::chrono::steady_clock::now();
   const auto vpm = get(CGAL::vertex_point, tm);
   internal::Mesh_indexing<TriangleMesh> idx(tm);
@@ -386,7 +393,8 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   }
   // Cones that no layout can realize: an interior index >= 4 means a cone angle <= 0, a
   // boundary index >= 2 a boundary angle <= 0. They appear at spikes and slivers of bad
-  // triangulations (a vertex whose angle defect is close to 2 pi). Move the excess to a
+  // triangulations (a vertex whose angle defect is close to 2 pi); index 3 (a spike whose angle
+  // sum is near pi/2) is realized but is refused by quad meshes (max_interior_index). Move the excess to a
   // neighbour, one quarter turn at a time, by changing the matching of the edge between them
   // (m -= 1 on the halfedge from v to w lowers v's index by one and raises w's by one).
   auto move_quarter_turn = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
@@ -401,7 +409,7 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     ++index_of[wi];
   };
   std::size_t repaired = 0;
-  auto limit = [&](std::size_t vi) { return is_border(idx.vertex_list[vi], tm) ? 1 : 3; };
+  auto limit = [&](std::size_t vi) { return is_border(idx.vertex_list[vi], tm) ? 1 : max_interior_index; };
   for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
   {
     while(index_of[vi] > limit(vi))

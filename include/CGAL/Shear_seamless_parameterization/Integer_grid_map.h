@@ -108,6 +108,7 @@ struct Integer_grid_report
   double max_rounding = 0.;        ///< the largest distance to its integer of a constraint when it was fixed
   double mean_displacement = 0.;   ///< mean distance (grid units) between the wedges of the map written and of the scaled input
   std::size_t flipped_faces = 0;   ///< faces with non-positive UV orientation in the last quantization
+  std::size_t wound_vertices = 0;  ///< interior vertices whose UV angle sum differs from the input's by full turns (a map refused for it)
   int stiffening_rounds = 0;       ///< stiffening rounds of the last quantization (see `Integer_grid_options::max_stiffening_rounds`)
   int untangling_rounds = 0;       ///< untangling rounds of the last quantization (see `Integer_grid_options::max_untangling_rounds`)
   bool untangled = false;          ///< whether the map written was untangled (it flipped after the stiffening)
@@ -154,6 +155,38 @@ public:
   Eigen::MatrixXd S_cache;               // F H^-1 F^T (the same for every h)
   long s_rows[2] = {-1, -1};             // the rows of fixed_rows that give the global translation (affine_problem())
   double uv_area = 0.;
+  std::map<vertex_descriptor, long> input_index;  // the index (quarter turns) of each vertex in the input map
+
+  // UV angle sum at each vertex of the wedge map xv, as an index in quarter turns
+  std::map<vertex_descriptor, long> vertex_indices(const std::vector<C>& xv) const
+  {
+    std::map<vertex_descriptor, double> angle_sum;
+    for(auto h : halfedges(tm))
+    {
+      if(is_border(h, tm)) continue;
+      const C p = xv[space.wedge(h)], a = xv[space.wedge(next(h, tm))], b = xv[space.wedge(prev(h, tm))];
+      angle_sum[target(h, tm)] += std::arg((b - p) / (a - p));
+    }
+    std::map<vertex_descriptor, long> index;
+    for(const auto& vs : angle_sum)
+      index[vs.first] = std::lround(((is_border(vs.first, tm) ? M_PI : 2 * M_PI) - vs.second) / (M_PI / 2));
+    return index;
+  }
+
+  // interior vertices whose one-ring the map x winds otherwise than the input (angle sum changed
+  // by a multiple of 2 pi: flip-free, but not locally injective; the untangling can leave such).
+  // A boundary vertex's angle sum is not fixed by the seams: it is not compared.
+  std::size_t changed_windings() const
+  {
+    std::size_t changed = 0;
+    for(const auto& vi : vertex_indices(x))
+    {
+      if(is_border(vi.first, tm)) continue;
+      const auto it = input_index.find(vi.first);
+      changed += it == input_index.end() || it->second != vi.second;
+    }
+    return changed;
+  }
 
   static C quarter_turns(int k)
   {
@@ -175,6 +208,23 @@ public:
       if(!std::isfinite(x0[w].real()) || !std::isfinite(x0[w].imag()))
       {
         message = "a corner UV is not finite";
+        return false;
+      }
+    }
+    // a cone of index 3 (UV angle sum pi/2) would be a quad vertex of valence 1: the cell around
+    // it has a repeated vertex, which no polygon mesh holds, at any grid size
+    input_index = vertex_indices(x0);
+    for(const auto& vi : input_index)
+    {
+      const bool border = static_cast<bool>(is_border(vi.first, tm));
+      const long index = vi.second;
+      if(index >= (border ? 2 : 3))
+      {
+        std::ostringstream s;
+        s << "the map has a cone of index " << index << " (UV angle sum " << ((border ? 180 : 360) - 90 * index) << " degrees) at vertex "
+          << std::size_t(vi.first) << ", which would be a quad vertex of valence " << (border ? 3 : 4) - index
+          << ": parameterize with Parameterization_options::max_cone_index = 2";
+        message = s.str();
         return false;
       }
     }
@@ -1042,20 +1092,54 @@ public:
       }
       const Eigen::SparseMatrix<double> FFt = FF.transpose();
       const Eigen::Map<const Eigen::VectorXd> bF(b.data(), kf);
+      // S_FF of the unstiffened H is a block of S (no solve); with a stiffened H, S_FF changes
+      // by the few stiffened faces: conjugate gradients on it, preconditioned by the unstiffened
+      // block, one solve per iteration (forming it took kf solves per stiffening round: 54% of
+      // the run time on refined_elephant.off)
+      std::unique_ptr<Eigen::LDLT<Eigen::MatrixXd>> base_block;
       auto solve_with_integers = [&](const Solver& sol, const Eigen::VectorXd& zs) {
         Eigen::VectorXd zz = zs;
         if(kf == 0) return zz;
-        Eigen::MatrixXd SFF(kf, kf);
-        for(Eigen::Index c0 = 0; c0 < kf; c0 += 64)
+        if(!base_block)
         {
-          const Eigen::Index cols = (std::min)(Eigen::Index(64), kf - c0);
-          const Eigen::MatrixXd X = sol.solve(Eigen::MatrixXd(FFt.middleCols(c0, cols)));
-          SFF.middleCols(c0, cols) = FF * X;
+          Eigen::MatrixXd SFF(kf, kf);
+          for(Eigen::Index c = 0; c < kf; ++c)
+            for(Eigen::Index c2 = 0; c2 < kf; ++c2)
+              SFF(c2, c) = S(Eigen::Index(fixed[std::size_t(c2)]), Eigen::Index(fixed[std::size_t(c)]));
+          base_block.reset(new Eigen::LDLT<Eigen::MatrixXd>(SFF));
         }
-        const Eigen::LDLT<Eigen::MatrixXd> ldlt(SFF);
+        const Eigen::LDLT<Eigen::MatrixXd>& P = *base_block;
+        const bool is_base = &sol == &solver;
         for(int round = 0; round < 3; ++round)
         {
-          const Eigen::VectorXd lambda = ldlt.solve(bF - FF * zz);
+          const Eigen::VectorXd res = bF - FF * zz;
+          const double rn = res.norm();
+          if(!(rn > 1e-13 * (1. + bF.norm()))) break;
+          Eigen::VectorXd lambda;
+          if(is_base) lambda = P.solve(res);
+          else
+          {
+            // preconditioned CG on S_FF(stiffened) lambda = res (symmetric positive definite)
+            lambda = Eigen::VectorXd::Zero(kf);
+            Eigen::VectorXd rr = res, zc = P.solve(rr), pc = zc;
+            double rz = rr.dot(zc);
+            for(int it = 0; it < 200 && rr.norm() > 1e-12 * rn; ++it)
+            {
+              const Eigen::VectorXd q = FF * sol.solve(Eigen::VectorXd(FFt * pc));
+              const double pq = pc.dot(q);
+              if(!(pq > 0.)) break;
+              const double alpha = rz / pq;
+              lambda += alpha * pc;
+              rr -= alpha * q;
+              zc = P.solve(rr);
+              const double rz2 = rr.dot(zc);
+              pc = zc + (rz2 / rz) * pc;
+              rz = rz2;
+#ifdef CGAL_SSP_QUAD_DEBUG
+              if(rr.norm() <= 1e-12 * rn) std::cerr << "  stiffened S_FF: " << it + 1 << " CG iterations (kf " << kf << ")\n";
+#endif
+            }
+          }
           zz += sol.solve(Eigen::VectorXd(FFt * lambda));
         }
         return zz;
@@ -1263,6 +1347,17 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
     // (an untangled map was re-optimized by untangle(), and there is no rounded map to go back to)
     const std::vector<std::complex<double>> rounded = q.x;
     if(options.optimization.max_iterations > 0 && !rr.untangled && !rr.continued) q.reoptimize(rr);
+    // (the foldover-free re-optimization keeps the windings of its start; the untangling may not)
+    rr.wound_vertices = q.changed_windings();
+    if(rr.wound_vertices > 0)
+    {
+      std::ostringstream s;
+      s << "the integer-grid map winds " << rr.wound_vertices << " vertices otherwise than the input (angle sums changed by "
+        << "full turns: flip-free, not locally injective) at quad size " << rr.quad_size;
+      rr.message = s.str();
+      rr.ok = false;
+      return false;
+    }
     write();
     if(accept(rr.message)) return true;
     if(rr.optimization.kept && !rr.untangled && !rr.continued)

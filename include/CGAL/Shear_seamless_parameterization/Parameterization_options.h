@@ -64,6 +64,12 @@ struct Parameterization_options
   /// boundary must be made of quad edges (`ssp_parameterize --quads` turns it on).
   bool boundary_iso_lines = false;
   bool cancel_adjacent_cones = true;  ///< cancel adjacent cones of opposite signs
+  /// the largest index (in quarter turns) an interior cone of the computed field may have: 3 (a
+  /// cone angle of pi/2, at spikes whose angle sum is near it) is the most a layout realizes;
+  /// a quad mesh needs 2, since a cone of index 3 would be a quad vertex of valence 1, which no
+  /// polygon mesh holds (`ssp_parameterize --quads` sets it). The excess moves to a neighbour
+  /// (`compute_matchings_and_cones()`); given cones and matchings are not changed.
+  int max_cone_index = 3;
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options
   Initial_layout_options layout;    ///< initial layout options

@@ -18,6 +18,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#ifdef CGAL_SSP_QUAD_DEBUG
+#include <iostream>
+#endif
 #include <map>
 #include <sstream>
 #include <string>
@@ -725,10 +728,12 @@ private:
       report.edges += g.ports.size();
     }
     report.edges /= 2;
+    long valence_one = -1;  // an interior quad vertex with one edge: its cell repeats a vertex
     for(std::size_t i = 0; i < grid.size(); ++i)
     {
       const int val = report.valence[i];
       if(grid[i].boundary ? val != 3 : val != 4) report.irregular_vertices.emplace_back(i, val);
+      if(!grid[i].boundary && val < 2 && valence_one < 0) valence_one = long(i);
     }
     std::vector<std::vector<char>> visited(grid.size());
     for(std::size_t i = 0; i < grid.size(); ++i) visited[i].assign(grid[i].ports.size(), 0);
@@ -759,7 +764,35 @@ private:
         std::sort(sorted.begin(), sorted.end());
         if(loop.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ||
            out.add_face(loop) == CGAL::Surface_mesh<Point_3>::null_face())
+        {
           all_added = false;
+#ifdef CGAL_SSP_QUAD_DEBUG
+          std::cerr << "  refused cell of " << loop.size() << " vertices"
+                    << (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ? " (repeated)" : " (add_face)") << ":";
+          for(auto v : loop)
+          {
+            const Grid_vertex& gv = grid[std::size_t(v)];
+            std::cerr << " [" << std::size_t(v) << " kind " << gv.kind << " elem " << gv.elem << " val " << gv.ports.size() << " at " << position(gv);
+            if(gv.kind == 0)
+            {
+              double sum = 0.;
+              int nf = 0;
+              for(auto hh : CGAL::halfedges_around_target(halfedge(vlist[gv.elem], tm), tm))
+              {
+                if(is_border(hh, tm)) continue;
+                const std::size_t i0 = get(hindex, hh), i1 = get(hindex, next(hh, tm)), i2 = get(hindex, prev(hh, tm));
+                const double ax = double(corner[i1].x - corner[i0].x), ay = double(corner[i1].y - corner[i0].y);
+                const double bx = double(corner[i2].x - corner[i0].x), by = double(corner[i2].y - corner[i0].y);
+                sum += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+                ++nf;
+              }
+              std::cerr << " angle sum " << sum * 180. / M_PI << " over " << nf << " faces";
+            }
+            std::cerr << "]";
+          }
+          std::cerr << "\n";
+#endif
+        }
         else
           ++faces_added;
       }
@@ -781,7 +814,18 @@ private:
     for(std::size_t i = 0; i < parent.size(); ++i) report.components += find(i) == i;
     const long twice_genus = 2 * long(report.components) - report.euler_characteristic - long(report.boundary_loops);
     report.genus = twice_genus % 2 == 0 ? twice_genus / 2 : -1;
-    if(!report.manifold)
+    if(!report.manifold && valence_one >= 0)
+    {
+      const Grid_vertex& g = grid[std::size_t(valence_one)];
+      std::ostringstream s;
+      s << "the cells do not form a manifold polygon mesh: quad vertex " << valence_one;
+      if(g.kind == 0) s << " (input vertex " << g.elem << ")";
+      s << " has valence " << report.valence[std::size_t(valence_one)]
+        << " (a UV angle sum of at most 180 degrees: a cone of index 3, or a one-ring the map winds otherwise than a"
+           " seamless map of its cones would)";
+      fail(Quad_extraction_status::Invalid_quad_mesh, s.str());
+    }
+    else if(!report.manifold)
       fail(Quad_extraction_status::Invalid_quad_mesh,
            "the cells do not form a manifold polygon mesh (a cell with a repeated vertex: the grid is too coarse for the surface)");
   }

@@ -492,8 +492,16 @@ private:
           return fail(code, "the given matchings make a cone of index 4 or more (2 or more on the boundary): a cone angle <= 0");
         }
       }
-      else  // given cones are kept as they are (no cancellation)
-        compute_matchings_and_cones(tm, w.angles, w.matchings, w.cones, &r.field, options.cancel_adjacent_cones && !given_cones);
+      else  // given cones are kept as they are (no cancellation, no index limit)
+      {
+        code = compute_matchings_and_cones(tm, w.angles, w.matchings, w.cones, &r.field, options.cancel_adjacent_cones && !given_cones,
+                                           given_cones ? 3 : options.max_cone_index);
+        if(code != OK)
+        {
+          phase.end("failed");
+          return fail(code, "Parameterization_options::max_cone_index must be 1, 2 or 3");
+        }
+      }
       std::string merged;
       if(!given_matchings && !given_cones && options.field.cone_merge_distance > 0.)
       {
