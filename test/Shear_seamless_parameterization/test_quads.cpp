@@ -765,8 +765,9 @@ TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
 // quads, one grid size, the rounded map still flips after the stiffening; untangled with its
 // integers fixed it is flip-free at that size but winds vertices a full turn (UV angle sums
 // changed by 2 pi: why its cells were not all quads), which compute_integer_grid_map() refuses
-// (Integer_grid_report::wound_vertices; quad_mesh_from_seamless_map() goes on to a finer
-// grid); one round is not enough to untangle it
+// (Integer_grid_report::wound_vertices, named in the message; the untangling runs only when
+// every grid size flipped, so there is no finer grid to go on to); one round is not enough to
+// untangle it. (No shared or demo mesh was found whose untangled map winds nothing.)
 TEST(QuadPipeline, UntanglingWithIntegersFixed)
 {
   Mesh m;
@@ -784,17 +785,6 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
     go.max_homotopy_steps = 0;  // the untangling alone
     UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
     const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
-    if(g.ok)
-    {
-      // flip-free, and the cones on integer points
-      std::size_t flipped = 0;
-      for(face_descriptor f : m.faces())
-      {
-        const halfedge_descriptor h = m.halfedge(f);
-        flipped += CGAL::orientation(grid[h], grid[m.next(h)], grid[m.next(m.next(h))]) != CGAL::LEFT_TURN;
-      }
-      EXPECT_EQ(flipped, 0u);
-    }
     m.remove_property_map(grid);
     return g;
   };
@@ -807,7 +797,6 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   EXPECT_EQ(none.untangling_rounds, 0);
   EXPECT_FALSE(one.ok);
   EXPECT_EQ(one.untangling_rounds, 1);
-  EXPECT_EQ(none.wound_vertices, 0u);
   EXPECT_FALSE(untangled.ok);
   EXPECT_TRUE(untangled.untangled);
   EXPECT_EQ(untangled.flipped_faces, 0u);

@@ -66,7 +66,8 @@ struct Cross_field_statistics
   double max_boundary_index_residual = 0.;
   int power_iterations = 0;           ///< inverse power iterations done (0 with constraints: one solve)
   double field_seconds = 0.;          ///< time of the field solve
-  /// quarter turns of index moved off unrealizable cones (interior index >= 4, boundary >= 2)
+  /// quarter turns of index moved off unrealizable cones (interior index >= 4, boundary >= 2) and
+  /// off interior cones above `max_interior_index` of `compute_matchings_and_cones()`
   std::size_t repaired_quarter_turns = 0;
   /// pairs of adjacent cones of opposite signs cancelled (with `cancel_adjacent_cones`)
   std::size_t cancelled_cone_pairs = 0;
@@ -344,6 +345,7 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
 /// no layout realizes) and a boundary index above 1 are moved to neighbours, a quarter turn at a
 /// time, by changing matchings. A quad mesh needs `max_interior_index = 2`: a cone of index 3
 /// (cone angle pi/2, at a spike) would be a quad vertex of valence 1, which no polygon mesh holds.
+/// Returns `ERROR_WRONG_PARAMETER` (and writes nothing) if `max_interior_index` is not 1, 2 or 3.
 /// \tparam FaceAngleMap a `ReadablePropertyMap` from faces to `double`
 /// \tparam EdgeMatchingMap a `WritablePropertyMap` from edges to `int`
 /// \tparam VertexIndexMap a `WritablePropertyMap` from vertices to `int`

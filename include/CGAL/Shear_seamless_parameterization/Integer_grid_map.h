@@ -168,8 +168,10 @@ public:
       angle_sum[target(h, tm)] += std::arg((b - p) / (a - p));
     }
     std::map<vertex_descriptor, long> index;
-    for(const auto& vs : angle_sum)
-      index[vs.first] = std::lround(((is_border(vs.first, tm) ? M_PI : 2 * M_PI) - vs.second) / (M_PI / 2));
+    for(const auto& vs : angle_sum)  // (a degenerate corner: no index, a sentinel)
+      index[vs.first] = std::isfinite(vs.second)
+                          ? std::lround(((is_border(vs.first, tm) ? M_PI : 2 * M_PI) - vs.second) / (M_PI / 2))
+                          : (std::numeric_limits<long>::min)();
     return index;
   }
 
@@ -211,19 +213,21 @@ public:
         return false;
       }
     }
-    // a cone of index 3 (UV angle sum pi/2) would be a quad vertex of valence 1: the cell around
-    // it has a repeated vertex, which no polygon mesh holds, at any grid size
+    // an interior cone of index 3 (UV angle sum pi/2, exactly, in a seamless map) would be a quad
+    // vertex of valence 1: the cell around it has a repeated vertex, which no polygon mesh holds,
+    // at any grid size. (A boundary vertex's angle is free unless its edges are iso-lines; the
+    // extraction names a boundary off the integer lines.)
     input_index = vertex_indices(x0);
     for(const auto& vi : input_index)
     {
-      const bool border = static_cast<bool>(is_border(vi.first, tm));
       const long index = vi.second;
-      if(index >= (border ? 2 : 3))
+      if(!is_border(vi.first, tm) && index >= 3)
       {
         std::ostringstream s;
-        s << "the map has a cone of index " << index << " (UV angle sum " << ((border ? 180 : 360) - 90 * index) << " degrees) at vertex "
-          << std::size_t(vi.first) << ", which would be a quad vertex of valence " << (border ? 3 : 4) - index
-          << ": parameterize with Parameterization_options::max_cone_index = 2";
+        s << "the map has a cone of index " << index << " (UV angle sum " << 360 - 90 * index << " degrees) at vertex "
+          << std::size_t(vi.first) << ", which would be a quad vertex of valence " << 4 - index
+          << " (a cone of the field: parameterize with Parameterization_options::max_cone_index = 2; or a one-ring"
+             " the map winds a full turn short)";
         message = s.str();
         return false;
       }
@@ -1079,8 +1083,8 @@ public:
           live = act.size();
         }
       }
-      // the map for the fixed integers: z = z* + H^-1 F_F^T S_FF^-1 (b - F_F z*), twice more on
-      // the residual (S_FF computed anew: after a stiffening H has changed)
+      // the map for the fixed integers: z = z* + H^-1 F_F^T S_FF^-1 (b - F_F z*), up to twice
+      // more on the residual (with a stiffened H, S_FF by conjugate gradients, not formed)
       const Eigen::Index kf = Eigen::Index(fixed.size());
       Eigen::SparseMatrix<double> FF(kf, Eigen::Index(N));
       {
@@ -1123,11 +1127,12 @@ public:
             lambda = Eigen::VectorXd::Zero(kf);
             Eigen::VectorXd rr = res, zc = P.solve(rr), pc = zc;
             double rz = rr.dot(zc);
+            bool broke = false;
             for(int it = 0; it < 200 && rr.norm() > 1e-12 * rn; ++it)
             {
               const Eigen::VectorXd q = FF * sol.solve(Eigen::VectorXd(FFt * pc));
               const double pq = pc.dot(q);
-              if(!(pq > 0.)) break;
+              if(!(pq > 0.)) { broke = true; break; }
               const double alpha = rz / pq;
               lambda += alpha * pc;
               rr -= alpha * q;
@@ -1138,6 +1143,18 @@ public:
 #ifdef CGAL_SSP_QUAD_DEBUG
               if(rr.norm() <= 1e-12 * rn) std::cerr << "  stiffened S_FF: " << it + 1 << " CG iterations (kf " << kf << ")\n";
 #endif
+            }
+            if(broke || !(rr.norm() <= 1e-9 * rn))
+            {
+              // not converged (a stiffening far from the preconditioner): S_FF formed, kf solves
+              Eigen::MatrixXd SFF(kf, kf);
+              for(Eigen::Index c0 = 0; c0 < kf; c0 += 64)
+              {
+                const Eigen::Index cols = (std::min)(Eigen::Index(64), kf - c0);
+                const Eigen::MatrixXd X = sol.solve(Eigen::MatrixXd(FFt.middleCols(c0, cols)));
+                SFF.middleCols(c0, cols) = FF * X;
+              }
+              lambda = Eigen::LDLT<Eigen::MatrixXd>(SFF).solve(res);
             }
           }
           zz += sol.solve(Eigen::VectorXd(FFt * lambda));
@@ -1440,7 +1457,10 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
 /// is redone with a finer grid (`Integer_grid_options::refinement_factor`), and if it still
 /// fails the report says so and `out` is not written. A valid map is then re-optimized with its
 /// integers fixed (`Integer_grid_options::optimization`, `reoptimize_integer_grid_map()`).
-/// says so and `out` is not written.
+/// Refused at once: an input map with an interior cone of index 3 (a quad vertex of valence 1;
+/// `Parameterization_options::max_cone_index`). Refused like a flip: a map that winds an
+/// interior vertex otherwise than the input (its UV angle sum changed by full turns,
+/// `Integer_grid_report::wound_vertices`; the untangling can leave such).
 /// \tparam TriangleMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
 ///         (corner at `target(h)` in `face(h)`), e.g. as `parameterize()` writes it

@@ -68,7 +68,8 @@ struct Parameterization_options
   /// cone angle of pi/2, at spikes whose angle sum is near it) is the most a layout realizes;
   /// a quad mesh needs 2, since a cone of index 3 would be a quad vertex of valence 1, which no
   /// polygon mesh holds (`ssp_parameterize --quads` sets it). The excess moves to a neighbour
-  /// (`compute_matchings_and_cones()`); given cones and matchings are not changed.
+  /// (`compute_matchings_and_cones()`); given cones and matchings, and the cones of a start map,
+  /// are not changed. 1 to 3, else `parameterize()` returns `ERROR_WRONG_PARAMETER`.
   int max_cone_index = 3;
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options

@@ -821,7 +821,7 @@ private:
       s << "the cells do not form a manifold polygon mesh: quad vertex " << valence_one;
       if(g.kind == 0) s << " (input vertex " << g.elem << ")";
       s << " has valence " << report.valence[std::size_t(valence_one)]
-        << " (a UV angle sum of at most 180 degrees: a cone of index 3, or a one-ring the map winds otherwise than a"
+        << " (a UV angle sum of at most 90 degrees: a cone of index 3, or a one-ring the map winds otherwise than a"
            " seamless map of its cones would)";
       fail(Quad_extraction_status::Invalid_quad_mesh, s.str());
     }

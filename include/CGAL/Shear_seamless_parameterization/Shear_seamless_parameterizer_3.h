@@ -345,6 +345,12 @@ private:
   {
     internal::Phase_log phase(m_options.log);
     phase.start("input check");
+    if(m_options.max_cone_index < 1 || m_options.max_cone_index > 3)
+    {
+      *message = "Parameterization_options::max_cone_index must be 1, 2 or 3 (it is " + std::to_string(m_options.max_cone_index) + ")";
+      phase.end("failed: " + *message);
+      return ERROR_WRONG_PARAMETER;
+    }
     const Error_code code = check_input(tm, message, &r.topology);
     if(code != OK) { phase.end("failed: " + *message); return code; }
     phase.end(std::to_string(r.topology.faces) + " faces, genus " + std::to_string(r.topology.genus) + ", " +
@@ -499,7 +505,7 @@ private:
         if(code != OK)
         {
           phase.end("failed");
-          return fail(code, "Parameterization_options::max_cone_index must be 1, 2 or 3");
+          return fail(code, "the matchings and cones could not be computed");
         }
       }
       std::string merged;
