@@ -157,6 +157,8 @@ public:
   double uv_area = 0.;
   std::map<vertex_descriptor, long> input_index;  // the index (quarter turns) of each vertex in the input map
 
+  static constexpr long no_index = (std::numeric_limits<long>::min)();  // a vertex with a degenerate corner
+
   // UV angle sum at each vertex of the wedge map xv, as an index in quarter turns
   std::map<vertex_descriptor, long> vertex_indices(const std::vector<C>& xv) const
   {
@@ -171,7 +173,7 @@ public:
     for(const auto& vs : angle_sum)  // (a degenerate corner: no index, a sentinel)
       index[vs.first] = std::isfinite(vs.second)
                           ? std::lround(((is_border(vs.first, tm) ? M_PI : 2 * M_PI) - vs.second) / (M_PI / 2))
-                          : (std::numeric_limits<long>::min)();
+                          : no_index;
     return index;
   }
 
@@ -655,20 +657,11 @@ public:
       push(re2);
       push(im2);
     }
-    // cones: UV angle sums
-    std::map<vertex_descriptor, double> angle_sum;
-    for(auto hh : halfedges(tm))
-    {
-      if(is_border(hh, tm)) continue;
-      const C p = x0[space.wedge(hh)], a = x0[space.wedge(next(hh, tm))], b = x0[space.wedge(prev(hh, tm))];
-      angle_sum[target(hh, tm)] += std::arg((b - p) / (a - p));
-    }
+    // cones: the input's UV angle sums (read_input())
     current_phase = 0;
-    for(const auto& vs : angle_sum)
+    for(const auto& vs : input_index)
     {
-      const double full = is_border(vs.first, tm) ? M_PI : 2 * M_PI;
-      const long index = std::lround((full - vs.second) / (M_PI / 2));
-      if(index == 0) continue;
+      if(vs.second == 0 || vs.second == no_index) continue;
       ++r.cones;
       bool first = true;
       for(auto hh : CGAL::halfedges_around_target(halfedge(vs.first, tm), tm))
