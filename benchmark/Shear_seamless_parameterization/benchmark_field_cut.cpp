@@ -13,6 +13,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 #include <CGAL/Shear_seamless_parameterization/Shear_seamless_parameterizer_3.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <Eigen/Sparse>
 
@@ -73,6 +74,7 @@ static double cholesky_seconds(const Mesh& m, int repeats)
 
 int main(int argc, char** argv)
 {
+  SSP::reuse_freed_memory();  // as the programs do: freed Hessians and factors are reused
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i) files.push_back(argv[i]);
   if(files.empty())

@@ -22,6 +22,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -131,6 +132,7 @@ static int run(const SSP::Seamless_problem<Mesh>& problem, const Eigen::VectorXd
 
 int main(int argc, char** argv)
 {
+  SSP::reuse_freed_memory();  // as the programs do: freed Hessians and factors are reused
   std::string input = std::string(SSP_SHARED_MESH_DIR) + "/camelhead.off", solver = "ldlt", csv_name;
   int subdivide = -1;
   bool sequential = false;

@@ -15,6 +15,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_objective.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <benchmark/benchmark.h>
 
@@ -162,4 +163,12 @@ BENCHMARK_TEMPLATE(BM_factorization, Cholmod_threaded_solver_traits)->Apply([](b
 #endif
 BENCHMARK(BM_line_search)->Apply([](benchmark::internal::Benchmark* b) { levels(b, false); })->ArgNames({"level"});
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  SSP::reuse_freed_memory();  // as the programs do: freed Hessians and factors are reused
+  benchmark::Initialize(&argc, argv);
+  if(benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

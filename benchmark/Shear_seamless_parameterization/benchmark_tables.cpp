@@ -27,6 +27,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
 #include <CGAL/Shear_seamless_parameterization/Rendering/render_figures.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <algorithm>
 #include <chrono>
@@ -144,6 +145,7 @@ std::string markdown(const std::vector<Row>& rows, int table)
 
 int main(int argc, char** argv)
 {
+  SSP::reuse_freed_memory();  // as the programs do: freed Hessians and factors are reused
   std::vector<std::string> meshes;
   std::vector<Configuration> configurations = all_configurations;
   std::string md_file, json_file, csv_file, picture_dir;

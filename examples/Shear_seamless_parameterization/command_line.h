@@ -5,6 +5,7 @@
 #define SSP_EXAMPLES_COMMAND_LINE_H
 
 #include <CGAL/Shear_seamless_parameterization/IO/write_text_file.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <cerrno>
 #include <climits>
@@ -42,6 +43,8 @@ inline std::string number_range(double lo, double hi)
 /// instead of an abort
 inline int run_guarded(int (*run)(int, char**), int argc, char** argv)
 {
+  // freed Hessians and factors are kept for the next allocation (see the header)
+  CGAL::Shear_seamless_parameterization::reuse_freed_memory();
   try
   {
     return run(argc, argv);

@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -21,6 +22,9 @@ namespace SSP = CGAL::Shear_seamless_parameterization;
 
 int main(int argc, char** argv)
 {
+  // optional, for the whole process: freed Hessians and factorizations are kept and reused
+  // instead of being returned to the system and faulted in again (10-25% of the run time)
+  SSP::reuse_freed_memory();
   const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/elephant.off");
   const std::string output = argc > 2 ? argv[2] : "default_pipeline.obj";
 

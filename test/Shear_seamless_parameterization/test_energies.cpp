@@ -1112,3 +1112,56 @@ TEST(Newton_convergence, shrink_cut_steps)
   std::cout << "torus MIPS + shear: " << on.iterations << " iterations with shrink_cut_steps, " << off.iterations
             << " without\n";
 }
+
+// The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N| (no
+// entry lost where signed products cancel: N's rows of +1 and -1 below make some reduced
+// diagonal entries sum to 0), sorted per column, values 1.
+TEST(Subspace_problem, symbolic_pattern_is_the_structure_of_the_product)
+{
+  const int n = 70, d = 45;
+  std::mt19937 rng(7);
+  std::vector<Eigen::Triplet<double>> tp, tn;
+  for(int i = 0; i < n; ++i)
+  {
+    tp.emplace_back(i, i, 1.);
+    for(int j = 0; j < i; ++j)
+      if(rng() % 9 == 0) tp.emplace_back(i, j, 1.);
+    const int a = int(rng() % d);
+    tn.emplace_back(i, a, (i % 2 == 0) ? 1. : -1.);
+    if(rng() % 3 == 0) tn.emplace_back(i, (a + 1 + int(rng() % (d - 1))) % d, 0.5);
+  }
+  Eigen::SparseMatrix<double> P(n, n), N(n, d);
+  P.setFromTriplets(tp.begin(), tp.end());
+  N.setFromTriplets(tn.begin(), tn.end());
+  P.makeCompressed();
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> N_rows(N);
+  ASSERT_TRUE(SSP::internal::one_pass_reduction_pays(SSP::internal::reduction_terms(P, N_rows), P.nonZeros()));
+  const Eigen::SparseMatrix<double> R = SSP::internal::reduced_lower_pattern(P, N_rows);
+  const Eigen::MatrixXd P_full = Eigen::MatrixXd(P).selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd absN = Eigen::MatrixXd(N).cwiseAbs();
+  const Eigen::MatrixXd expected = absN.transpose() * P_full * absN;
+  const Eigen::MatrixXd signed_product = Eigen::MatrixXd(N).transpose() * P_full * Eigen::MatrixXd(N);
+  int cancelled = 0;
+  for(int b = 0; b < d; ++b)
+    for(int a = b; a < d; ++a)
+      if(expected(a, b) > 0. && std::abs(signed_product(a, b)) < 1e-12) ++cancelled;
+  EXPECT_GT(cancelled, 0);  // the case the symbolic pattern is for
+  ASSERT_TRUE(R.isCompressed());
+  ASSERT_EQ(R.rows(), d);
+  ASSERT_EQ(R.cols(), d);
+  Eigen::Index count = 0;
+  for(int b = 0; b < d; ++b)
+  {
+    int previous = -1;
+    for(Eigen::SparseMatrix<double>::InnerIterator it(R, b); it; ++it)
+    {
+      EXPECT_GE(it.row(), b);
+      EXPECT_GT(it.row(), previous);
+      previous = int(it.row());
+      EXPECT_EQ(it.value(), 1.);
+      EXPECT_GT(expected(it.row(), b), 0.) << it.row() << ", " << b;
+    }
+    for(int a = b; a < d; ++a) count += expected(a, b) > 0. ? 1 : 0;
+  }
+  EXPECT_EQ(R.nonZeros(), count);
+}

@@ -9,6 +9,7 @@
 #include <CGAL/Shear_seamless_parameterization/IO/write_obj_with_uv.h>
 #include <CGAL/Shear_seamless_parameterization/check_input.h>
 #include <CGAL/Shear_seamless_parameterization/distortion.h>
+#include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 
@@ -34,6 +35,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace SSP = CGAL::Shear_seamless_parameterization;
 typedef CGAL::Simple_cartesian<double> Kernel;
@@ -1627,4 +1631,64 @@ TEST(Read_triangle_mesh, bad_texture_coordinates_are_refused_with_their_line)
   ASSERT_EQ(SSP::read_triangle_mesh(write_temp("tet_uv.off", kTetrahedron), m, with_uv(), &report, &msg), SSP::OK);
   EXPECT_FALSE(report.has_corner_uv);
   EXPECT_TRUE(contains(msg, "only OBJ files")) << msg;
+}
+
+// reuse_freed_memory() in a fresh process (it changes the allocator of the whole process, and
+// what it finds depends on what the process allocated before: the test binary runs itself with
+// a filter for the checks below): the heap has grown by its pad of 1 GiB at once (address
+// space); a 16 MiB block comes from the heap (glibc's default maps a block this large on its
+// own), is not trimmed away when freed, and serves the next allocation of that size without
+// the heap growing or a mapping.
+TEST(Memory, reuse_freed_memory_keeps_freed_blocks_in_the_heap)
+{
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's allocator ignores mallopt()";
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || __GLIBC_MINOR__ >= 33)
+  if(sizeof(void*) < 8) GTEST_SKIP() << "64-bit glibc only";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if(child == 0)
+  {
+    setenv("SSP_MEMORY_CHECKS", "1", 1);
+    execl("/proc/self/exe", "test_mesh_io", "--gtest_filter=Memory.checks_in_a_fresh_process", static_cast<char*>(nullptr));
+    std::_Exit(99);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "failed checks (bits): 1 mallopt refused, 2 no heap pad, "
+                                       "4 the block was mapped, 8 the heap was trimmed, 16 the freed block was not "
+                                       "reused (99: the test binary could not run itself)";
+#elif !defined(__GLIBC__)
+  EXPECT_FALSE(SSP::reuse_freed_memory());  // nothing to set elsewhere
+#else
+  GTEST_SKIP() << "glibc older than 2.33 (no mallinfo2)";
+#endif
+}
+
+// the checks of the test above, in the process it starts (skipped otherwise); the exit code
+// says which failed
+TEST(Memory, checks_in_a_fresh_process)
+{
+  if(std::getenv("SSP_MEMORY_CHECKS") == nullptr) GTEST_SKIP() << "run by Memory.reuse_freed_memory_keeps_freed_blocks_in_the_heap";
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || __GLIBC_MINOR__ >= 33)
+  int failures = 0;
+  if(!SSP::reuse_freed_memory()) failures |= 1;
+  const struct mallinfo2 before = mallinfo2();
+  if(before.arena < (std::size_t(1) << 30)) failures |= 2;  // the pad: the heap grew by 1 GiB
+  const std::size_t size = std::size_t(16) << 20;
+  char* volatile block = static_cast<char*>(std::malloc(size));
+  for(std::size_t k = 0; k < size; k += 4096) block[k] = 1;
+  const struct mallinfo2 in_use = mallinfo2();
+  if(in_use.hblkhd != before.hblkhd) failures |= 4;  // from the heap, not a mapping of its own
+  std::free(block);
+  const struct mallinfo2 freed = mallinfo2();
+  if(freed.arena < in_use.arena) failures |= 8;       // not trimmed back to the system
+  char* volatile again = static_cast<char*>(std::malloc(size));
+  again[0] = 1;
+  const struct mallinfo2 reused = mallinfo2();
+  if(reused.arena != freed.arena || reused.hblkhd != freed.hblkhd) failures |= 16;  // served by what was freed
+  std::free(again);
+  std::_Exit(failures);
+#endif
 }
