@@ -1113,9 +1113,9 @@ TEST(Newton_convergence, shrink_cut_steps)
             << " without\n";
 }
 
-// The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N| (no
-// entry lost where signed products cancel: N's rows of +1 and -1 below make some reduced
-// diagonal entries sum to 0), sorted per column, values 1.
+// The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N|, with
+// the entries whose signed sums cancel (N's rows of +1 and -1 below make some reduced entries
+// sum to 0: a pattern read off the values would lose them), sorted per column, values 1.
 TEST(Subspace_problem, symbolic_pattern_is_the_structure_of_the_product)
 {
   const int n = 70, d = 45;
@@ -1145,7 +1145,7 @@ TEST(Subspace_problem, symbolic_pattern_is_the_structure_of_the_product)
   for(int b = 0; b < d; ++b)
     for(int a = b; a < d; ++a)
       if(expected(a, b) > 0. && std::abs(signed_product(a, b)) < 1e-12) ++cancelled;
-  EXPECT_GT(cancelled, 0);  // the case the symbolic pattern is for
+  EXPECT_GT(cancelled, 0);  // such entries are there to be kept
   ASSERT_TRUE(R.isCompressed());
   ASSERT_EQ(R.rows(), d);
   ASSERT_EQ(R.cols(), d);

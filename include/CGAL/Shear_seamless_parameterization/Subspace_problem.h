@@ -185,8 +185,10 @@ public:
     r->N = subspace.N;
     r->N.makeCompressed();
     m_building = r.get();
+    // N by rows, and whether the one-pass plan pays: for the pattern and for the plan
     const Eigen::SparseMatrix<double, Eigen::RowMajor> N_rows(subspace.N);
-    if(internal::one_pass_reduction_pays(internal::reduction_terms(P, N_rows), P.nonZeros()))
+    const bool one_pass = internal::one_pass_reduction_pays(internal::reduction_terms(P, N_rows), P.nonZeros());
+    if(one_pass)
       r->pattern = internal::reduced_lower_pattern(P, N_rows);
     else
     {
@@ -195,7 +197,7 @@ public:
       for(Eigen::Index k = 0; k < ones.nonZeros(); ++k) ones.valuePtr()[k] = 1.;
       r->pattern = reduce(ones);
     }
-    build_plan(P, *r);
+    build_plan(P, N_rows, one_pass, *r);
     m_building = nullptr;
     m_reduction = std::move(r);
   }
@@ -268,16 +270,17 @@ private:
   typedef internal::Subspace_reduction::Plan_entry Plan_entry;
   // the reduction in use: the one being built (in the constructor), else the shared one
   const internal::Subspace_reduction& reduction_data() const { return m_building != nullptr ? *m_building : *m_reduction; }
-  void build_plan(const Matrix& H_pattern, internal::Subspace_reduction& r)
+  // N: the subspace's N by rows; one_pass: `one_pass_reduction_pays()` for H_pattern and N
+  void build_plan(const Matrix& H_pattern, const Eigen::SparseMatrix<double, Eigen::RowMajor>& N, bool one_pass,
+                  internal::Subspace_reduction& r)
   {
     std::vector<Plan_entry>& plan = r.plan;
     const Matrix& reduced = r.pattern;
     plan.clear();
     r.plan_nonzeros = H_pattern.nonZeros();
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> N(m_subspace.N);
     // a plan much larger than H (long rows of N: many crossing iso-lines through cones) costs
     // more to build and to run than two passes through N^T H: build those instead
-    if(!internal::one_pass_reduction_pays(internal::reduction_terms(H_pattern, N), H_pattern.nonZeros()))
+    if(!one_pass)
     {
       build_two_pass_plan(H_pattern, N, r);
       return;
