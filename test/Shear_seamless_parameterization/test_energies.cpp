@@ -1042,6 +1042,7 @@ TEST(Newton_convergence, pipeline_defaults)
   EXPECT_EQ(o.newton.energy_tolerance, 1e-6);
   EXPECT_TRUE(o.newton.fix_scale);
   EXPECT_TRUE(o.newton.shrink_cut_steps);
+  EXPECT_TRUE(o.newton.cg_stop_at_injective_bound);
   const SSP::Newton_options n;  // the optimizer's own: projected Newton as in the paper
   EXPECT_EQ(n.projection, SSP::Hessian_projection::Clamp);
   EXPECT_EQ(n.max_step_growth, 1.);
@@ -1079,26 +1080,35 @@ TEST(Line_search, shrink_while_lower_takes_the_lowest_halving)
   EXPECT_DOUBLE_EQ(near.step, 0.25);
 }
 
+namespace {
+// MIPS + 10 shear with the pipeline's Newton options (at most 40 iterations, `change` applied)
+// from the start `s`: it must stop before the limit with no flipped face
+template <class Change>
+SSP::Newton_report run_pipeline_mips_shear(const Convergence_start& s, Change change)
+{
+  typedef SSP::internal::Face_pipeline_energy Energy;
+  SSP::Newton_options o = SSP::Parameterization_options().newton;
+  o.max_iterations = 40;
+  change(o);
+  SSP::Newton_optimizer<Energy> newton(o);
+  Eigen::VectorXd y = s.y0;
+  SSP::Newton_report r = newton.minimize(*s.problem, SSP::internal::pipeline_energy(SSP::Regularizer::MIPS, 10.), y);
+  EXPECT_EQ(r.code, SSP::OK);
+  EXPECT_NE(r.stop, SSP::Newton_stop::Iteration_limit);
+  EXPECT_EQ(SSP::count_flipped_faces(*s.problem, s.problem->x(y)), 0u);
+  return r;
+}
+} // namespace
+
 // Newton_options::shrink_cut_steps (the pipeline's default): MIPS + shear on the torus, whose
 // steps the injective bound cuts, runs differently with and without it and ends at the same
 // minimum, with no flipped face
 TEST(Newton_convergence, shrink_cut_steps)
 {
-  typedef SSP::internal::Face_pipeline_energy Energy;
   Convergence_start s;
   ASSERT_TRUE(s.build_torus());
-  const SSP::Seamless_problem<Convergence_mesh>& problem = *s.problem;
   auto run = [&](bool shrink) {
-    SSP::Newton_options o = SSP::Parameterization_options().newton;
-    o.max_iterations = 40;
-    o.shrink_cut_steps = shrink;
-    SSP::Newton_optimizer<Energy> newton(o);
-    Eigen::VectorXd y = s.y0;
-    SSP::Newton_report r = newton.minimize(problem, SSP::internal::pipeline_energy(SSP::Regularizer::MIPS, 10.), y);
-    EXPECT_EQ(r.code, SSP::OK);
-    EXPECT_NE(r.stop, SSP::Newton_stop::Iteration_limit);
-    EXPECT_EQ(SSP::count_flipped_faces(problem, problem.x(y)), 0u);
-    return r;
+    return run_pipeline_mips_shear(s, [&](SSP::Newton_options& o) { o.shrink_cut_steps = shrink; });
   };
   const SSP::Newton_report on = run(true), off = run(false);
   // the injective bound cuts some first trials (else the option could not act)
@@ -1111,6 +1121,33 @@ TEST(Newton_convergence, shrink_cut_steps)
   EXPECT_NEAR(on.final_energy, off.final_energy, 1e-5 * off.final_energy);
   std::cout << "torus MIPS + shear: " << on.iterations << " iterations with shrink_cut_steps, " << off.iterations
             << " without\n";
+}
+
+// Newton_options::cg_stop_at_injective_bound (the default): MIPS + shear on couplingdown.off
+// (the torus's CG never meets the bound). With it, some iterations' conjugate gradients stop
+// before an iterate whose full step the injective bound cuts more, and say so; without it none
+// does; the runs differ, with no flipped face, and the one with the option ends no higher in no
+// more iterations (measured: 22 iterations to E 2.13210 against 23 to 2.13219; in the
+// pipeline, on the feature iso-lines' subspace, 17 against 21 to the same energy)
+TEST(Newton_convergence, cg_stop_at_injective_bound)
+{
+  Convergence_start s;
+  ASSERT_TRUE(s.build(std::string(SSP_DEMO_MESH_DIR) + "/couplingdown.off"));
+  auto run = [&](bool stop) {
+    return run_pipeline_mips_shear(s, [&](SSP::Newton_options& o) { o.cg_stop_at_injective_bound = stop; });
+  };
+  const SSP::Newton_report on = run(true), off = run(false);
+  int stops = 0;
+  for(const SSP::Newton_iteration& it : on.history) stops += it.cg_stopped_at_injective_bound ? 1 : 0;
+  for(const SSP::Newton_iteration& it : off.history) EXPECT_FALSE(it.cg_stopped_at_injective_bound);
+  EXPECT_GT(stops, 0);
+  bool differ = on.history.size() != off.history.size();
+  for(std::size_t k = 0; !differ && k < on.history.size(); ++k) differ = on.history[k].energy != off.history[k].energy;
+  EXPECT_TRUE(differ);
+  EXPECT_LE(on.final_energy, off.final_energy * (1. + 1e-7));
+  EXPECT_LE(on.iterations, off.iterations);
+  std::cout << "couplingdown MIPS + shear: " << on.iterations << " iterations with cg_stop_at_injective_bound (" << stops
+            << " CG stops at the bound), " << off.iterations << " without\n";
 }
 
 // The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N|, with

@@ -233,6 +233,14 @@ struct Newton_options
   /// eigenvalues give near-zero curvature along directions where MIPS's barrier is close,
   /// and the step runs into the injectivity bound
   Hessian_projection scale_invariant_cg_preconditioner = Hessian_projection::Absolute;
+  /// with `Hessian_projection::Preconditioned_exact` and `foldover_free`: the conjugate
+  /// gradients also stop before an iterate whose full step the injective bound
+  /// (`NewtonProblem::max_step()`) cuts, and cuts more than the previous iterate's, and keep
+  /// the previous one. The exact Hessian's quadratic model does not see a barrier energy rise
+  /// near a flip; refined past that point the direction runs into the bound and the line
+  /// search takes tiny steps. Measured on the 28 shared meshes from the pipeline's start
+  /// (design note 41): MIPS + shear median 13 -> 11.5 iterations, 402 -> 390 in all
+  bool cg_stop_at_injective_bound = true;
   /// with `foldover_free`: when the injective bound cuts the first step of the line search
   /// below 1, the step goes on halving after the first accepted one while the energy keeps
   /// decreasing (`backtracking_line_search()`'s `shrink_while_lower`): a barrier energy rises
@@ -265,6 +273,9 @@ struct Newton_iteration
   bool exact_hessian_tried = false;
   /// conjugate-gradient iterations on the exact Hessian (`Hessian_projection::Preconditioned_exact`)
   int cg_iterations = 0;
+  /// whether the conjugate gradients stopped before an iterate whose full step the injective
+  /// bound cut more than the previous one's (`Newton_options::cg_stop_at_injective_bound`)
+  bool cg_stopped_at_injective_bound = false;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -526,7 +537,16 @@ public:
         const double hessian_part = seconds(t1);
         times.hessian_seconds += hessian_part;
         const double eta = (std::min)(m_options.cg_forcing, std::sqrt(rec.gradient_norm / g0));
-        rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian);
+        if(m_options.foldover_free && m_options.cg_stop_at_injective_bound)
+        {
+          // the injective bound of a full step along an iterate, capped where it no longer cuts
+          const double uncut = 1. / m_options.injective_step_fraction;
+          rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian,
+                                                [&](const Eigen::VectorXd& d) { return problem.max_step(y, d, uncut); }, uncut,
+                                                &rec.cg_stopped_at_injective_bound);
+        }
+        else
+          rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian);
         times.solve_seconds += seconds(t1) - hessian_part;
       }
       if(m_direction_observer) m_direction_observer(y, g, p);
@@ -592,13 +612,25 @@ private:
   // negative curvature, at |r| <= eta |g|, or after `cg_max_iterations`; every iterate is a
   // descent direction. `converged`: the residual test was met (the exact Newton step up to
   // eta). Returns the iterations done.
+  //
+  // With `injective_bound` (the largest step along a direction before a face flips, capped at
+  // `uncut`, the bound above which the line search's first trial is the full step): the CG
+  // also stops before an iterate whose full step is cut, and cut more than the previous
+  // iterate's, and keeps the previous one (x_1 = alpha p, a multiple of the projected
+  // direction, is kept whatever its bound). The exact Hessian's quadratic model does not see a
+  // barrier energy rising near a flip: on mech-holes-shark (MIPS + shear) the projected
+  // direction's full step was injective where the refined one's was cut to 0.01-0.06 of it,
+  // and the line search then took steps of 0.001-0.01.
   int preconditioned_cg(const Eigen::SparseMatrix<double>& H_exact, const Eigen::VectorXd& g, double eta,
-                        Eigen::VectorXd& p, bool& converged)
+                        Eigen::VectorXd& p, bool& converged,
+                        const std::function<double(const Eigen::VectorXd&)>& injective_bound = {}, double uncut = 1.,
+                        bool* stopped_at_bound = nullptr)
   {
     converged = false;
     const double g_norm = g.norm();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size()), r = -g, z = p, d = z, q;
     double rz = r.dot(z);
+    double bound = -1.;  // with injective_bound: that of x (< 0: not computed yet)
     int k = 0;
     for(; k < m_options.cg_max_iterations; ++k)
     {
@@ -610,7 +642,21 @@ private:
         break;
       }
       const double alpha = rz / kappa;
-      x += alpha * d;
+      if(injective_bound && k > 0)
+      {
+        const Eigen::VectorXd x_next = x + alpha * d;
+        if(bound < 0.) bound = injective_bound(x);
+        const double bound_next = injective_bound(x_next);
+        if(bound_next < uncut && bound_next < bound)
+        {
+          if(stopped_at_bound != nullptr) *stopped_at_bound = true;
+          break;
+        }
+        x = x_next;
+        bound = bound_next;
+      }
+      else
+        x += alpha * d;
       r -= alpha * q;
       if(r.norm() <= eta * g_norm)
       {
