@@ -1042,9 +1042,11 @@ TEST(Newton_convergence, pipeline_defaults)
   EXPECT_EQ(o.newton.energy_tolerance, 1e-6);
   EXPECT_TRUE(o.newton.fix_scale);
   EXPECT_TRUE(o.newton.shrink_cut_steps);
-  EXPECT_TRUE(o.newton.cg_stop_at_injective_bound);
   const SSP::Newton_options n;  // the optimizer's own: projected Newton as in the paper
   EXPECT_EQ(n.projection, SSP::Hessian_projection::Clamp);
+  // on in both (it acts with Preconditioned_exact only)
+  EXPECT_TRUE(n.cg_stop_at_injective_bound);
+  EXPECT_TRUE(o.newton.cg_stop_at_injective_bound);
   EXPECT_EQ(n.max_step_growth, 1.);
   EXPECT_FALSE(n.shrink_cut_steps);
 }
@@ -1124,11 +1126,12 @@ TEST(Newton_convergence, shrink_cut_steps)
 }
 
 // Newton_options::cg_stop_at_injective_bound (the default): MIPS + shear on couplingdown.off
-// (the torus's CG never meets the bound). With it, some iterations' conjugate gradients stop
-// before an iterate whose full step the injective bound cuts more, and say so; without it none
-// does; the runs differ, with no flipped face, and the one with the option ends no higher in no
-// more iterations (measured: 22 iterations to E 2.13210 against 23 to 2.13219; in the
-// pipeline, on the feature iso-lines' subspace, 17 against 21 to the same energy)
+// (the torus's CG never meets the bound). The option only evaluates bounds, so up to the first
+// iteration whose CG it stops the two runs are the same (energies and CG iterations); there the
+// run with it did fewer CG iterations (the one without took the iterate it refused) and says
+// so; the run without it never says so. Both end at a minimum with no flipped face (measured:
+// 22 iterations to E 2.13210 with it, 23 to 2.13219 without; in the pipeline, on the feature
+// iso-lines' subspace, 17 against 21 to the same energy).
 TEST(Newton_convergence, cg_stop_at_injective_bound)
 {
   Convergence_start s;
@@ -1137,17 +1140,27 @@ TEST(Newton_convergence, cg_stop_at_injective_bound)
     return run_pipeline_mips_shear(s, [&](SSP::Newton_options& o) { o.cg_stop_at_injective_bound = stop; });
   };
   const SSP::Newton_report on = run(true), off = run(false);
-  int stops = 0;
-  for(const SSP::Newton_iteration& it : on.history) stops += it.cg_stopped_at_injective_bound ? 1 : 0;
   for(const SSP::Newton_iteration& it : off.history) EXPECT_FALSE(it.cg_stopped_at_injective_bound);
-  EXPECT_GT(stops, 0);
-  bool differ = on.history.size() != off.history.size();
-  for(std::size_t k = 0; !differ && k < on.history.size(); ++k) differ = on.history[k].energy != off.history[k].energy;
-  EXPECT_TRUE(differ);
-  EXPECT_LE(on.final_energy, off.final_energy * (1. + 1e-7));
-  EXPECT_LE(on.iterations, off.iterations);
+  std::size_t first = on.history.size();
+  int stops = 0;
+  for(std::size_t k = 0; k < on.history.size(); ++k)
+    if(on.history[k].cg_stopped_at_injective_bound)
+    {
+      ++stops;
+      first = (std::min)(first, k);
+    }
+  ASSERT_LT(first, on.history.size());
+  ASSERT_LT(first, off.history.size());
+  for(std::size_t k = 0; k < first; ++k)
+  {
+    EXPECT_EQ(on.history[k].energy, off.history[k].energy) << "iteration " << k + 1;
+    EXPECT_EQ(on.history[k].cg_iterations, off.history[k].cg_iterations) << "iteration " << k + 1;
+  }
+  EXPECT_LT(on.history[first].cg_iterations, off.history[first].cg_iterations);
+  EXPECT_NE(on.history[first].energy, off.history[first].energy);
+  EXPECT_NEAR(on.final_energy, off.final_energy, 1e-4 * off.final_energy);
   std::cout << "couplingdown MIPS + shear: " << on.iterations << " iterations with cg_stop_at_injective_bound (" << stops
-            << " CG stops at the bound), " << off.iterations << " without\n";
+            << " CG stops at the bound, the first in iteration " << first + 1 << "), " << off.iterations << " without\n";
 }
 
 // The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N|, with

@@ -617,10 +617,12 @@ private:
   // `uncut`, the bound above which the line search's first trial is the full step): the CG
   // also stops before an iterate whose full step is cut, and cut more than the previous
   // iterate's, and keeps the previous one (x_1 = alpha p, a multiple of the projected
-  // direction, is kept whatever its bound). The exact Hessian's quadratic model does not see a
-  // barrier energy rising near a flip: on mech-holes-shark (MIPS + shear) the projected
-  // direction's full step was injective where the refined one's was cut to 0.01-0.06 of it,
-  // and the line search then took steps of 0.001-0.01.
+  // direction, is kept whatever its bound; alpha >= 1, since the projected Hessian bounds the
+  // exact one from above: the line search's first trial along that ray may start farther out).
+  // The exact Hessian's quadratic model does not see a barrier energy rising near a flip: on
+  // mech-holes-shark (MIPS + shear) the projected direction's full step was injective where
+  // the refined one's was cut to 0.01-0.06 of it, and the line search then took steps of
+  // 0.001-0.01.
   int preconditioned_cg(const Eigen::SparseMatrix<double>& H_exact, const Eigen::VectorXd& g, double eta,
                         Eigen::VectorXd& p, bool& converged,
                         const std::function<double(const Eigen::VectorXd&)>& injective_bound = {}, double uncut = 1.,
@@ -631,6 +633,7 @@ private:
     Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size()), r = -g, z = p, d = z, q;
     double rz = r.dot(z);
     double bound = -1.;  // with injective_bound: that of x (< 0: not computed yet)
+    bool at_bound = false;
     int k = 0;
     for(; k < m_options.cg_max_iterations; ++k)
     {
@@ -649,7 +652,7 @@ private:
         const double bound_next = injective_bound(x_next);
         if(bound_next < uncut && bound_next < bound)
         {
-          if(stopped_at_bound != nullptr) *stopped_at_bound = true;
+          at_bound = true;
           break;
         }
         x = x_next;
@@ -669,7 +672,11 @@ private:
       d = z + (rz_next / rz) * d;
       rz = rz_next;
     }
-    if(k > 0 && x.allFinite() && g.dot(x) < 0.) p = x;
+    if(k > 0 && x.allFinite() && g.dot(x) < 0.)
+    {
+      p = x;
+      if(stopped_at_bound != nullptr) *stopped_at_bound = at_bound;
+    }
     return k;
   }
 
