@@ -35,9 +35,19 @@ struct Initial_layout_options
   /// when positive: the stiffening also stops after this many rounds in a row that leave no
   /// fewer flipped faces than the fewest so far (0: it runs all `stiffening_rounds`). The
   /// pipeline's first attempt with feature iso-lines uses 3, since its remedy for what is left
-  /// is to release the iso-lines there (horse.ply: 5, 5, 5, 5, 7, 7, 7, 7 flipped faces in rounds
-  /// 3-10)
+  /// is to release the iso-lines there (horse.ply, with the stiffening factors 2 and 1: 5, 5, 5,
+  /// 5, 7, 7, 7, 7 flipped faces in rounds 3-10)
   int stiffening_patience = 0;
+  /// each stiffening round multiplies the weight of a flipped face by this (>= 1) ...
+  double stiffening_flipped_factor = 8.;
+  /// ... and that of a face sharing a wedge (a corner on the same side of the seams) with a
+  /// flipped one by this (>= 1), besides `1 + min(misfit, 1)` for every unflipped face
+  /// (misfit: `||J - A||^2`); a weight never exceeds 1e6 (conditioning). The flipped factor
+  /// was 2 (a doubling, as in Bommes et al. 2009): 8 takes fewer rounds to a flip-free layout
+  /// for as many Newton iterations after it; a neighbour factor of 2 as well made the
+  /// layout no faster and the Newton runs longer on most meshes, but reached lower minima on
+  /// cheese.off (design note 42)
+  double stiffening_neighbour_factor = 1.;
   int max_untangling_rounds = 100;  ///< rounds of (decrease epsilon, a few Newton steps)
   int newton_steps_per_round = 4;   ///< Newton iterations per value of epsilon
   double lambda = 0.5;              ///< area weight of the untangling energy
@@ -56,6 +66,15 @@ struct Initial_layout_options
   /// system through the `SolverTraits` (same minimizer up to round-off; 3-6x faster
   /// factorizations). The untangling always uses the `SolverTraits`.
   bool complex_poisson = true;
+  /// the fill-reducing ordering of the layout's supernodal factorizations (the Poisson and
+  /// stiffening solves, real and complex, and the global untangling's Newton steps; the local
+  /// untangling's small blocks keep the traits' own), for solver traits that have
+  /// `set_ordering()` (`Default_solver_traits`, `Cholmod_solver_traits`; no effect without
+  /// CHOLMOD). AMD by default: the layout factorizes one pattern a few times, and METIS's
+  /// nested dissection (the Newton phase's) costs more to compute than it saves there
+  /// (beetle.off, 39.7k unknowns: the first Poisson solve 0.35 -> 0.12 s, the next ones the
+  /// same 0.065 s; 28 shared meshes: design note 42)
+  Cholmod_ordering ordering = Cholmod_ordering::AMD;
   /// progress log (may be empty): called with one short line after the Poisson solve, after
   /// each stiffening round and after each local and global untangling round, with the number
   /// of faces still flipped and the time of that step, e.g. `"stiffening round 2: 3 flipped
@@ -178,6 +197,7 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
   nopt.energy_tolerance = 0.;
   typedef Weighted_sum<Untangling_energy> Energy;
   Newton_optimizer<Energy, SolverTraits> newton(nopt);
+  internal::set_ordering_if_supported(newton.solver(), options.ordering);
   // one objective for all rounds (its pattern, and the solver's analysis, are reused); each
   // round sets its epsilon
   Seamless_objective<TriangleMesh, Energy> objective(problem, Energy({1.}, Untangling_energy(eps, options.lambda)));
@@ -314,6 +334,8 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
     std::unique_ptr<internal::Complex_poisson_system<TriangleMesh>> complex_system;
     SolverTraits solver;
     internal::Complex_cholesky complex_solver;
+    internal::set_ordering_if_supported(solver, options.ordering);
+    complex_solver.set_ordering(options.ordering);
     // feature iso-lines (or other real constraints) restrict y to a subspace: real solves in it
     const Linear_subspace& subspace = problem.space().subspace();
     const bool restricted = problem.space().is_restricted();
@@ -407,13 +429,29 @@ Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem,
         break;
       }
       st.stiffening_rounds = round + 1;
-      // flipped faces weigh twice as much each round, badly fitted ones a little more
+      // flipped faces weigh `stiffening_flipped_factor` times more each round, the faces that
+      // share a wedge with one `stiffening_neighbour_factor` times, badly fitted ones a little
+      // more: a flipped face is freed by its neighbourhood carrying it, not by itself alone
+      std::vector<char> near_flipped(problem.face_count(), 0);
+      if(options.stiffening_neighbour_factor != 1.)
+      {
+        std::vector<char> flipped_wedge(problem.space().wedge_count(), 0);
+        for(std::size_t i = 0; i < problem.face_count(); ++i)
+          if(!(problem.jacobian(i, x).determinant() > 0.))
+            for(std::size_t w : problem.wedges(i)) flipped_wedge[w] = 1;
+        for(std::size_t i = 0; i < problem.face_count(); ++i)
+          for(std::size_t w : problem.wedges(i))
+            if(flipped_wedge[w]) near_flipped[i] = 1;
+      }
       for(std::size_t i = 0; i < problem.face_count(); ++i)
       {
         const Eigen::Matrix2d J = problem.jacobian(i, x);
         const double misfit = (J - problem.frame(i)).squaredNorm();
-        const double factor = (J.determinant() > 0.) ? 1. + (std::min)(misfit, 1.) : 2.;
-        stiffness[i] *= factor;
+        const double factor = (J.determinant() > 0.)
+                                ? (near_flipped[i] ? options.stiffening_neighbour_factor : 1.) * (1. + (std::min)(misfit, 1.))
+                                : options.stiffening_flipped_factor;
+        // (a face flipped through all rounds would reach 8^10)
+        stiffness[i] = (std::min)(stiffness[i] * factor, 1e6);
       }
     }
     y = best_y;

@@ -362,6 +362,8 @@ public:
     if(restricted.subspace().dimension() == 0) return;
     const Seamless_problem<TriangleMesh> problem(tm, restricted);
     Initial_layout_options lo;
+    // as before the layout's default became AMD: this untangling was not measured with it
+    lo.ordering = Cholmod_ordering::METIS;
 #ifdef CGAL_SSP_QUAD_DEBUG
     lo.log = [](const std::string& line) { std::cerr << "quantization: " << line << "\n"; };
     std::cerr << "untangling: " << count_flipped_faces(problem, problem.x(y)) << " flipped (det J), dim " << restricted.subspace().dimension() << "\n";

@@ -11,6 +11,9 @@
 
 #include <Eigen/Sparse>
 
+#include <type_traits>
+#include <utility>
+
 #if defined(CGAL_SSP_USE_CHOLMOD)
 #include <CGAL/Shear_seamless_parameterization/internal/cholmod_supernodes.h>
 #include <CGAL/Shear_seamless_parameterization/internal/single_threaded_blas.h>
@@ -126,15 +129,28 @@ private:
   typename CgalSolverTraits::Matrix m_A;
 };
 
-#if defined(CGAL_SSP_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
 /// \ingroup PkgShearSeamlessParameterizationSolver
-/// The fill-reducing ordering of `Cholmod_solver_traits`.
+/// The fill-reducing ordering of `Cholmod_solver_traits` (and of `Default_solver_traits` when
+/// it chooses CHOLMOD). Defined without CHOLMOD too, so that options can name it.
 enum class Cholmod_ordering
 {
   Default,  ///< CHOLMOD's own choice: AMD, and METIS/NESDIS when AMD's fill is poor
   AMD,      ///< approximate minimum degree only
   METIS     ///< METIS nested dissection only (CHOLMOD built with METIS, as Debian's is)
 };
+
+#if defined(CGAL_SSP_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
+namespace internal {
+
+// the ordering CHOLMOD's last analysis selected (Default before one, or for another ordering)
+inline Cholmod_ordering cholmod_selected_ordering(const cholmod_common& c)
+{
+  if(c.selected < 0 || c.selected >= CHOLMOD_MAXMETHODS) return Cholmod_ordering::Default;
+  const int o = c.method[c.selected].ordering;
+  return o == CHOLMOD_AMD ? Cholmod_ordering::AMD : o == CHOLMOD_METIS ? Cholmod_ordering::METIS : Cholmod_ordering::Default;
+}
+
+} // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
 /// A model of `NewtonSolverTraits` on CHOLMOD's supernodal Cholesky factorization (package
@@ -151,7 +167,9 @@ enum class Cholmod_ordering
 /// process-wide: two threads factorizing at once may see each other's setting). `set_single_threaded(false)`
 /// (e.g. in the constructor of a derived class, since the optimizer default-constructs its
 /// solver) leaves the threads to the libraries' own settings.
-/// \tparam Ordering the fill-reducing ordering, chosen once in the symbolic analysis
+/// \tparam Ordering the fill-reducing ordering of the symbolic analyses until `set_ordering()`
+/// chooses another (it is set in the `cholmod_common` at each analysis, over what a derived
+/// class put there)
 ///
 /// \cgalModels `NewtonSolverTraits`
 template <Cholmod_ordering Ordering = Cholmod_ordering::Default>
@@ -161,12 +179,26 @@ class Cholmod_solver_traits
   typedef internal::Eigen_factorization<internal::Supernodal_llt<double>> Base;
 
 public:
-  /// creates it and sets the ordering
+  /// creates it with the ordering `Ordering`
   Cholmod_solver_traits()
   {
-    cholmod_common& c = this->m_solver.cholmod();
-    if(Ordering == Cholmod_ordering::AMD) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; c.postorder = 1; }
-    if(Ordering == Cholmod_ordering::METIS) { c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; c.postorder = 1; }
+    const cholmod_common& c = this->m_solver.cholmod();
+    m_default_methods = c.nmethods;
+    m_default_ordering = c.method[0].ordering;
+  }
+  /// sets the fill-reducing ordering of the next `analyze_pattern()` (the template parameter
+  /// gives the first one). METIS's nested dissection costs more to compute than AMD and gives
+  /// a sparser factor on large meshes: it pays over many factorizations of one pattern (a
+  /// Newton run), AMD over a few (the initial layout's).
+  void set_ordering(Cholmod_ordering ordering) { m_ordering = ordering; }
+  /// see `set_ordering()`
+  Cholmod_ordering ordering() const { return m_ordering; }
+  /// the ordering the last analysis used (CHOLMOD's choice with `Cholmod_ordering::Default`);
+  /// `Cholmod_ordering::Default` before an analysis or for another one (NESDIS, given)
+  Cholmod_ordering last_ordering() const
+  {
+    // (Eigen's cholmod() is not const)
+    return internal::cholmod_selected_ordering(const_cast<Cholmod_solver_traits*>(this)->m_solver.cholmod());
   }
   /// whether the analysis, factorizations and solves run on the calling thread only (OpenMP
   /// regions and OpenBLAS kernels included; default: true)
@@ -196,7 +228,11 @@ public:
   /// analyzes the pattern of `A` (the fill-reducing ordering and the supernodes)
   bool analyze_pattern(const Matrix& A)
   {
-    internal::set_supernode_amalgamation(this->m_solver.cholmod(), m_relaxed);
+    cholmod_common& c = this->m_solver.cholmod();
+    if(m_ordering == Cholmod_ordering::Default) { c.nmethods = m_default_methods; c.method[0].ordering = m_default_ordering; }
+    else { c.nmethods = 1; c.method[0].ordering = (m_ordering == Cholmod_ordering::AMD) ? CHOLMOD_AMD : CHOLMOD_METIS; }
+    c.postorder = 1;
+    internal::set_supernode_amalgamation(c, m_relaxed);
     internal::Single_threaded_blas_scope scope(m_single_threaded);
     return Base::analyze_pattern(A);
   }
@@ -215,6 +251,8 @@ public:
   }
 
 private:
+  Cholmod_ordering m_ordering = Ordering;
+  int m_default_methods = 0, m_default_ordering = 0;  // CHOLMOD's own choice, for Cholmod_ordering::Default
   bool m_single_threaded = true;
   bool m_relaxed = true;
   int m_blas_threads = 0;
@@ -273,6 +311,28 @@ public:
     (void)relaxed;
 #endif
   }
+  /// sets the ordering of CHOLMOD's next analysis (default `Cholmod_ordering::METIS`; see
+  /// `Cholmod_solver_traits::set_ordering()`; the simplicial factorization always uses AMD; no
+  /// effect without CHOLMOD)
+  void set_ordering(Cholmod_ordering ordering)
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    m_supernodal.set_ordering(ordering);
+#endif
+    m_ordering = ordering;
+  }
+  /// see `set_ordering()`
+  Cholmod_ordering ordering() const { return m_ordering; }
+  /// the ordering of the last analysis if CHOLMOD was chosen for it, else
+  /// `Cholmod_ordering::Default` (see `Cholmod_solver_traits::last_ordering()`)
+  Cholmod_ordering last_ordering() const
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    if(m_cholmod) return m_supernodal.last_ordering();
+#endif
+    return Cholmod_ordering::Default;
+  }
+
   /// the supernodes of the last analysis when CHOLMOD was chosen, else 0
   std::size_t supernode_count() const
   {
@@ -310,11 +370,31 @@ public:
 
 private:
   bool m_cholmod = false;
+  Cholmod_ordering m_ordering = Cholmod_ordering::METIS;
   Eigen_LDLT_solver_traits m_simplicial;
 #if defined(CGAL_SSP_USE_CHOLMOD)
   Cholmod_solver_traits<Cholmod_ordering::METIS> m_supernodal;
 #endif
 };
+
+namespace internal {
+
+template <class SolverTraits, class = void>
+struct Has_set_ordering : std::false_type {};
+template <class SolverTraits>
+struct Has_set_ordering<SolverTraits, std::void_t<decltype(std::declval<SolverTraits&>().set_ordering(Cholmod_ordering::AMD))>>
+  : std::true_type {};
+
+// `solver.set_ordering(ordering)` for the solver traits that have it (the CHOLMOD-based ones
+// and Default_solver_traits, or a user's model that adds it); nothing for the others
+template <class SolverTraits>
+void set_ordering_if_supported(SolverTraits& solver, Cholmod_ordering ordering)
+{
+  if constexpr(Has_set_ordering<SolverTraits>::value) solver.set_ordering(ordering);
+  else (void)solver, (void)ordering;
+}
+
+} // namespace internal
 
 } // namespace Shear_seamless_parameterization
 } // namespace CGAL

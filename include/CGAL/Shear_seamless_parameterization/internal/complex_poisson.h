@@ -19,6 +19,7 @@
 // the complex one has half the unknowns and a quarter of the entries, and its supernodal
 // factorization is ~5x faster (horse, 48k complex unknowns: 0.23 s against 1.4 s).
 
+#include <CGAL/Shear_seamless_parameterization/Linear_solver_traits.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_problem.h>
 
 #include <Eigen/Sparse>
@@ -122,8 +123,9 @@ private:
 };
 
 // Cholesky factorization of a complex Hermitian positive definite matrix (lower triangle):
-// CHOLMOD's supernodal one with METIS ordering from `threshold()` unknowns when CHOLMOD is
-// available, Eigen's SimplicialLDLT otherwise. Analyze once, factorize per weight set.
+// CHOLMOD's supernodal one from `threshold()` unknowns when CHOLMOD is available (ordering:
+// `set_ordering()`, METIS by default), Eigen's SimplicialLDLT (AMD) otherwise. Analyze once,
+// factorize per weight set.
 class Complex_cholesky
 {
 public:
@@ -144,6 +146,16 @@ public:
   }
 
   bool uses_cholmod() const { return m_cholmod; }
+  // the ordering of the next analysis (METIS until set; Default: CHOLMOD's own choice)
+  void set_ordering(Cholmod_ordering ordering) { m_ordering = ordering; }
+  // the ordering of the last analysis if CHOLMOD was chosen for it, else Default
+  Cholmod_ordering last_ordering() const
+  {
+#if defined(CGAL_SSP_USE_CHOLMOD)
+    if(m_cholmod) return cholmod_selected_ordering(const_cast<Complex_cholesky*>(this)->m_supernodal.cholmod());
+#endif
+    return Cholmod_ordering::Default;
+  }
 
   bool analyze_pattern(const Matrix& A)
   {
@@ -151,6 +163,9 @@ public:
     m_cholmod = A.rows() >= threshold();
     if(m_cholmod)
     {
+      cholmod_common& c = m_supernodal.cholmod();
+      c.nmethods = (m_ordering == Cholmod_ordering::Default) ? 0 : 1;  // 0: CHOLMOD's own choice
+      c.method[0].ordering = (m_ordering == Cholmod_ordering::AMD) ? CHOLMOD_AMD : CHOLMOD_METIS;
       Single_threaded_blas_scope scope;  // see single_threaded_blas.h
       m_supernodal.analyzePattern(A);
       return m_supernodal.info() == Eigen::Success;
@@ -188,6 +203,7 @@ public:
 
 private:
   bool m_cholmod = false;
+  Cholmod_ordering m_ordering = Cholmod_ordering::METIS;
   Eigen::SimplicialLDLT<Matrix, Eigen::Lower> m_simplicial;
 #if defined(CGAL_SSP_USE_CHOLMOD)
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_supernodal;
