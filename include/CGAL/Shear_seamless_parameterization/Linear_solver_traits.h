@@ -150,6 +150,15 @@ inline Cholmod_ordering cholmod_selected_ordering(const cholmod_common& c)
   return o == CHOLMOD_AMD ? Cholmod_ordering::AMD : o == CHOLMOD_METIS ? Cholmod_ordering::METIS : Cholmod_ordering::Default;
 }
 
+// puts `ordering` into `c` for the next analysis: one method, or (Default) nmethods = 0, with
+// which CHOLMOD chooses itself (AMD, and METIS/NESDIS when AMD's fill is poor)
+inline void set_cholmod_ordering(cholmod_common& c, Cholmod_ordering ordering)
+{
+  c.nmethods = (ordering == Cholmod_ordering::Default) ? 0 : 1;
+  if(ordering != Cholmod_ordering::Default) c.method[0].ordering = (ordering == Cholmod_ordering::AMD) ? CHOLMOD_AMD : CHOLMOD_METIS;
+  c.postorder = 1;
+}
+
 } // namespace internal
 
 /// \ingroup PkgShearSeamlessParameterizationSolver
@@ -179,13 +188,6 @@ class Cholmod_solver_traits
   typedef internal::Eigen_factorization<internal::Supernodal_llt<double>> Base;
 
 public:
-  /// creates it with the ordering `Ordering`
-  Cholmod_solver_traits()
-  {
-    const cholmod_common& c = this->m_solver.cholmod();
-    m_default_methods = c.nmethods;
-    m_default_ordering = c.method[0].ordering;
-  }
   /// sets the fill-reducing ordering of the next `analyze_pattern()` (the template parameter
   /// gives the first one). METIS's nested dissection costs more to compute than AMD and gives
   /// a sparser factor on large meshes: it pays over many factorizations of one pattern (a
@@ -229,9 +231,7 @@ public:
   bool analyze_pattern(const Matrix& A)
   {
     cholmod_common& c = this->m_solver.cholmod();
-    if(m_ordering == Cholmod_ordering::Default) { c.nmethods = m_default_methods; c.method[0].ordering = m_default_ordering; }
-    else { c.nmethods = 1; c.method[0].ordering = (m_ordering == Cholmod_ordering::AMD) ? CHOLMOD_AMD : CHOLMOD_METIS; }
-    c.postorder = 1;
+    internal::set_cholmod_ordering(c, m_ordering);
     internal::set_supernode_amalgamation(c, m_relaxed);
     internal::Single_threaded_blas_scope scope(m_single_threaded);
     return Base::analyze_pattern(A);
@@ -252,7 +252,6 @@ public:
 
 private:
   Cholmod_ordering m_ordering = Ordering;
-  int m_default_methods = 0, m_default_ordering = 0;  // CHOLMOD's own choice, for Cholmod_ordering::Default
   bool m_single_threaded = true;
   bool m_relaxed = true;
   int m_blas_threads = 0;

@@ -137,11 +137,7 @@ public:
   Complex_cholesky()
   {
 #if defined(CGAL_SSP_USE_CHOLMOD)
-    cholmod_common& c = m_supernodal.cholmod();
-    c.nmethods = 1;
-    c.method[0].ordering = CHOLMOD_METIS;
-    c.postorder = 1;
-    set_supernode_amalgamation(c, true);  // see cholmod_supernodes.h
+    set_supernode_amalgamation(m_supernodal.cholmod(), true);  // see cholmod_supernodes.h
 #endif
   }
 
@@ -163,9 +159,7 @@ public:
     m_cholmod = A.rows() >= threshold();
     if(m_cholmod)
     {
-      cholmod_common& c = m_supernodal.cholmod();
-      c.nmethods = (m_ordering == Cholmod_ordering::Default) ? 0 : 1;  // 0: CHOLMOD's own choice
-      c.method[0].ordering = (m_ordering == Cholmod_ordering::AMD) ? CHOLMOD_AMD : CHOLMOD_METIS;
+      set_cholmod_ordering(m_supernodal.cholmod(), m_ordering);
       Single_threaded_blas_scope scope;  // see single_threaded_blas.h
       m_supernodal.analyzePattern(A);
       return m_supernodal.info() == Eigen::Success;
