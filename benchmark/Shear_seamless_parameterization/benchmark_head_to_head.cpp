@@ -15,7 +15,9 @@
 //                          [--target-energy E] [--gap G] [--no-target]
 //                          [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
 //
-// Default: camelhead.off subdivided once (Loop) = 90,816 triangles, the reference mesh.
+// Default: camelhead.off subdivided once (Loop) = 90,816 triangles, the reference mesh,
+// and the package's Default_solver_traits (the pipeline's: CHOLMOD with METIS from 8000
+// unknowns; it was Eigen's SimplicialLDLT, which takes 1.03 s per solve there against 0.3 s).
 
 #include "disk_problem.h"
 
@@ -133,7 +135,7 @@ static int run(const SSP::Seamless_problem<Mesh>& problem, const Eigen::VectorXd
 int main(int argc, char** argv)
 {
   SSP::reuse_freed_memory();  // as the programs do: freed Hessians and factors are reused
-  std::string input = std::string(SSP_SHARED_MESH_DIR) + "/camelhead.off", solver = "ldlt", csv_name;
+  std::string input = std::string(SSP_SHARED_MESH_DIR) + "/camelhead.off", solver = "default", csv_name;
   int subdivide = -1;
   bool sequential = false;
   Run_settings settings;
