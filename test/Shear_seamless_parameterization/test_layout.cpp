@@ -1522,6 +1522,46 @@ TEST(Feature_iso_lines, fandisk_feature_curves_are_iso_lines)
   expect_features_are_iso_lines(ssp_test::demo_dir() + "/fandisk.off", 3);
 }
 
+// compute_iso_line_subspace()'s boundary_first (what --quads uses): on CGAL's
+// mech-holes-shark.off, with the field of the defaults (an ear aligned with its longest edge
+// only), 18 boundary edges of ears are 31-44 degrees off their axis and 8 edges are dropped in
+// conflicts; with boundary_first no boundary edge is dropped as misaligned (each goes on its
+// nearer axis) nor for a feature edge (measured: 283 -> 297 of 309 constrained, misaligned
+// 18 -> 0, conflicts 8 -> 12: an ear's two edges now fall on one axis, which one triangle
+// cannot keep - the ears need Cross_field_options::boundary_ear_corners too, see
+// QuadPipeline.BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
+TEST(Feature_iso_lines, boundary_first_constrains_every_boundary_edge)
+{
+  Mesh m;
+  std::string message;
+  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/mech-holes-shark.off", m, SSP::Read_options(), nullptr, &message),
+            SSP::OK) << message;
+  ssp_test::Pipeline p(m, ssp_test::Pipeline::Space);
+  ASSERT_EQ(p.space_code, SSP::OK);
+  const SSP::Seamless_problem<Mesh> problem(m, p.space);
+  auto iso = m.add_property_map<Edge, bool>("e:test_iso", false).first;
+  std::size_t border = 0;
+  for(Edge e : edges(m))
+  {
+    put(iso, e, get(p.sharp, e) || is_border(e, m));
+    border += is_border(e, m) ? 1 : 0;
+  }
+  ASSERT_GT(border, 0u);
+  SSP::Linear_subspace plain, first;
+  SSP::Iso_line_report rp, rf;
+  ASSERT_EQ(SSP::compute_iso_line_subspace(m, problem, iso, plain, &rp, 30., false), SSP::OK);
+  ASSERT_EQ(SSP::compute_iso_line_subspace(m, problem, iso, first, &rf, 30., true), SSP::OK);
+  std::cout << "mech-holes-shark: " << rp.constrained_edges << " -> " << rf.constrained_edges << " of " << rp.feature_edges
+            << " constrained, misaligned " << rp.misaligned_edges << " -> " << rf.misaligned_edges << ", conflicts "
+            << rp.corner_conflicts << " -> " << rf.corner_conflicts << std::endl;
+  EXPECT_EQ(rf.feature_edges, rp.feature_edges);
+  EXPECT_GE(rp.misaligned_edges, 18u);
+  EXPECT_EQ(rf.misaligned_edges, 0u);
+  EXPECT_GE(rf.constrained_edges, rp.constrained_edges + 10);
+  EXPECT_GT(rf.removed_unknowns, rp.removed_unknowns);
+  EXPECT_EQ(rf.removed_unknowns + first.dimension(), std::size_t(problem.dimension()));
+}
+
 // hand.off (CGAL's demo data): an organic mesh with 128 edges above 60 degrees; with all of them
 // iso-lines the layout stays tangled, so the pipeline (iso-lines are its default) releases those
 // near the faces left flipped and keeps the others

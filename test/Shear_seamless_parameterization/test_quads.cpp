@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <iostream>
@@ -603,6 +604,23 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
   EXPECT_EQ(stiff.attempts, 1);
 }
 
+// the boundary edges of `m` whose image under `uv` is axis-aligned (u or v constant, to
+// round-off); `boundary` receives the number of boundary edges
+std::size_t axis_aligned_boundary_edges(const Mesh& m, const UV_map& uv, std::size_t& boundary)
+{
+  std::size_t aligned = 0;
+  boundary = 0;
+  for(halfedge_descriptor h : m.halfedges())
+  {
+    if(!m.is_border(m.opposite(h)) || m.is_border(h)) continue;
+    ++boundary;
+    const Point_2 a = uv[m.prev(h)], b = uv[h];
+    const double du = std::abs(b.x() - a.x()), dv = std::abs(b.y() - a.y());
+    aligned += (std::min)(du, dv) <= 1e-9 * (std::max)(du, dv) ? 1 : 0;
+  }
+  return aligned;
+}
+
 // Parameterization_options::boundary_iso_lines on CGAL's holes.off (boundaries of several
 // holes): with it every boundary edge is an iso-line of the map (u or v constant), and the
 // quantization keeps each on one integer line (an equality of its ends), so an open quad mesh
@@ -618,15 +636,8 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
     UV_map uv = parameterize_demo("holes.off", options, m, pr);
     ASSERT_EQ(pr.code, SSP::OK) << pr.message;
     EXPECT_EQ(pr.flipped_faces, 0u);
-    std::size_t boundary = 0, aligned = 0;
-    for(halfedge_descriptor h : m.halfedges())
-    {
-      if(!m.is_border(m.opposite(h)) || m.is_border(h)) continue;
-      ++boundary;
-      const Point_2 a = uv[m.prev(h)], b = uv[h];
-      const double du = std::abs(b.x() - a.x()), dv = std::abs(b.y() - a.y());
-      aligned += (std::min)(du, dv) <= 1e-9 * (std::max)(du, dv) ? 1 : 0;
-    }
+    std::size_t boundary = 0;
+    const std::size_t aligned = axis_aligned_boundary_edges(m, uv, boundary);
     ASSERT_GT(boundary, 0u);
     Mesh quads;
     SSP::Quad_extraction_report qr;
@@ -648,6 +659,49 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
     for(auto f : quads.faces()) EXPECT_EQ(quads.degree(f), 4u);
   }
+}
+
+// boundary_iso_lines on CGAL's mech-holes-shark.off (4 holes, sharp rims): 26 of its boundary
+// edges were left off the iso-lines, 18 in ears (faces with two boundary edges, fixed to the
+// longer one, the other 31-44 degrees off) and 8 in conflict with a feature edge of their face.
+// With the ears' crosses at equal angles to both edges (Cross_field_options::
+// boundary_ear_corners, which boundary_iso_lines turns on) and the boundary edges winning the
+// conflicts, every boundary edge is axis-aligned in the map, and an open quad mesh comes out at
+// 3000 quads targeted (53k quads after the refinements; at 1000 every grid size still flips a
+// few triangles near its 115 cones, the rounding's problem of note 36)
+TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
+{
+  Mesh m;
+  SSP::Parameterization_options options;
+  options.boundary_iso_lines = true;
+  SSP::Parameterization_report pr;
+  UV_map uv = parameterize_demo("mech-holes-shark.off", options, m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
+  EXPECT_EQ(pr.flipped_faces, 0u);
+  EXPECT_EQ(pr.iso_lines.misaligned_edges, 0u);
+  EXPECT_EQ(pr.iso_lines.released_for_layout, 0u);
+  std::size_t boundary = 0;
+  const std::size_t aligned = axis_aligned_boundary_edges(m, uv, boundary);
+  ASSERT_GT(boundary, 0u);
+  EXPECT_EQ(aligned, boundary);
+  Mesh quads;
+  SSP::Quad_extraction_report qr;
+  SSP::Integer_grid_options go;
+  go.target_quads = 3000;
+  const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &qr);
+  ASSERT_TRUE(g.ok) << g.message;
+  EXPECT_TRUE(qr.manifold);
+  EXPECT_FALSE(qr.closed);
+  EXPECT_EQ(qr.genus, 0);
+  EXPECT_GT(qr.quads, 3000u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
+  for(auto f : quads.faces()) EXPECT_EQ(quads.degree(f), 4u);
+  std::size_t loops = 0;
+  for(auto h : quads.halfedges())
+    if(quads.is_border(h) && h == *std::min_element(CGAL::halfedges_around_face(h, quads).begin(),
+                                                     CGAL::halfedges_around_face(h, quads).end()))
+      ++loops;
+  EXPECT_EQ(loops, 4u);  // the input's 4 boundary loops
 }
 
 // The affine subspace of the re-optimization: {y : R y = R y0}, y = N z + offset. Every point

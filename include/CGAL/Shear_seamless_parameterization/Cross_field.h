@@ -38,6 +38,15 @@ struct Cross_field_options
   bool align_to_features = true;
   /// align the field with boundary edges (hard constraints)
   bool align_to_boundary = true;
+  /// with `align_to_boundary`: a face with two boundary edges (an ear) is fixed to the cross
+  /// whose axes make equal angles with both (their bisector turned by 45 degrees) instead of
+  /// the direction of its longest constrained edge. A quad mesh needs both edges on
+  /// iso-lines, on different ones, since on one iso-line the triangle would be flat: the ear's
+  /// corner becomes a convex corner of the map (90 degrees). Aligned with one edge only, the
+  /// other was 31-44 degrees off (mech-holes-shark.off: 18 such edges, whose faces have
+  /// corners of 31-44 or 136-149 degrees), too far to be made an iso-line. The pipeline turns
+  /// it on with `Parameterization_options::boundary_iso_lines`.
+  bool boundary_ear_corners = false;
   /// weight of the soft alignment to principal curvature directions (paper, Fig. 11);
   /// 0 switches it off. It is relative to the smoothness term (both are area-normalized).
   double curvature_alignment_weight = 0.;
@@ -230,6 +239,24 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
       }
     }
   }
+  if(options.align_to_boundary && options.boundary_ear_corners)
+    for(auto f : faces(tm))
+    {
+      // the cross at 45 degrees to both boundary lines (angles a1, a2 mod pi): 4 theta =
+      // 2 (a1 + a2) + pi, independent of the halfedges' orientations
+      double sum = 0.;
+      int borders = 0;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        if(is_border(opposite(h, tm), tm))
+        {
+          sum += geo.halfedge_angle[idx.h(h)];
+          ++borders;
+        }
+      if(borders != 2) continue;  // (three: an isolated triangle, aligned with its longest edge)
+      const std::size_t fi = idx.f(f);
+      fixed[fi] = std::polar(1., 2. * sum + M_PI);
+      is_fixed[fi] = 1;
+    }
   std::size_t n_fixed = 0;
   for(char c : is_fixed) n_fixed += c;
 

@@ -217,11 +217,16 @@ std::size_t release_features_near_flipped_faces(const TriangleMesh& tm, const Se
 /// \param subspace receives the subspace (the whole space's `N` if no edge is constrained)
 /// \param report if not null, receives what was done
 /// \param max_misalignment largest angle (degrees) between a feature edge's image and its axis
+/// \param boundary_first boundary edges (those of `feature` on the border) win: each is kept
+///        however far its image is from the nearer axis (at most 45 degrees), and of two edges
+///        in conflict (one triangle, or one acute corner, on the same axis) the other is
+///        dropped. For quad meshes, whose boundary must be made of quad edges, while an interior
+///        feature that is not an iso-line costs only alignment
 /// \return `OK`
 template <class TriangleMesh, class EdgeBoolMap>
 Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_problem<TriangleMesh>& problem,
                                      EdgeBoolMap feature, Linear_subspace& subspace, Iso_line_report* report = nullptr,
-                                     double max_misalignment = 30.)
+                                     double max_misalignment = 30., bool boundary_first = false)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   typedef std::complex<double> Complex;
@@ -262,14 +267,22 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
 
   // 1. candidate edges: aligned in every adjacent face, the faces agreeing on the axis
   // (the axis in each adjacent face's own chart is kept for the per-face rule below)
-  struct Candidate { std::size_t edge; Side side; int axis; double angle; std::vector<std::pair<std::size_t, int>> faces; };
+  struct Candidate { std::size_t edge; Side side; int axis; double angle; bool border; std::vector<std::pair<std::size_t, int>> faces; };
   std::vector<Candidate> candidates;
+  // of two candidates in conflict, the one dropped: the worse aligned, unless only one is a
+  // boundary edge and boundary_first
+  auto dropped = [&](std::size_t ca, std::size_t cb) {
+    if(boundary_first && candidates[ca].border != candidates[cb].border) return candidates[ca].border ? cb : ca;
+    return candidates[ca].angle > candidates[cb].angle ? ca : cb;
+  };
   for(std::size_t ei = 0; ei < ne; ++ei)
   {
     const auto e = idx.edge_list[ei];
     if(!get(feature, e)) continue;
     ++rep.feature_edges;
-    Candidate c{ei, Side(), -1, 0., {}};
+    const bool border = is_border(e, tm);
+    Candidate c{ei, Side(), -1, 0., border, {}};
+    const double limit = (boundary_first && border) ? 90. : max_misalignment;  // (every angle is <= 45)
     bool ok = true;
     for(halfedge_descriptor h : {halfedge(e, tm), opposite(halfedge(e, tm), tm)})
     {
@@ -278,7 +291,7 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
       int axis = 0;
       double angle = 0.;
       classify(s, axis, angle);
-      if(angle > max_misalignment) { ok = false; break; }
+      if(angle > limit) { ok = false; break; }
       c.faces.emplace_back(s.face, axis);
       if(c.axis < 0) { c.side = s; c.axis = axis; c.angle = angle; continue; }
       // the other side: the same axis up to the seam's rotation
@@ -301,7 +314,7 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
         {
           const std::size_t ca = of_face[f][a].first, cb = of_face[f][b].first;
           if(!kept[ca] || !kept[cb] || of_face[f][a].second != of_face[f][b].second) continue;
-          const std::size_t drop = candidates[ca].angle > candidates[cb].angle ? ca : cb;
+          const std::size_t drop = dropped(ca, cb);
           kept[drop] = 0;
           ++rep.corner_conflicts;
         }
@@ -364,7 +377,7 @@ Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_prob
       {
         const std::size_t ca = out[a].candidate, cb = out[a + 1].candidate;
         if(!kept[ca] || !kept[cb] || out[a + 1].position - out[a].position >= 90. || out[a].axis != out[a + 1].axis) continue;
-        const std::size_t drop = candidates[ca].angle > candidates[cb].angle ? ca : cb;
+        const std::size_t drop = dropped(ca, cb);
         kept[drop] = 0;
         ++rep.corner_conflicts;
       }

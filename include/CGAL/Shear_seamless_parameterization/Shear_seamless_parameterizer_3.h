@@ -441,6 +441,7 @@ private:
     }
     Cross_field_options fo = options.field;
     fo.align_to_features = options.align_to_features || given_features;
+    if(options.boundary_iso_lines) fo.boundary_ear_corners = true;  // (ears on two iso-lines)
     Error_code code = OK;
     Map_start_report start_report;
     if(field_from_start)
@@ -588,7 +589,7 @@ private:
       for(auto e : edges(tm))
         put(*iso_features, e, (iso_sharp && bool(get(w.features, e))) || (border_edges > 0 && is_border(e, tm)));
       Linear_subspace subspace;
-      compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines);
+      compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines, 30., options.boundary_iso_lines);
       space.restrict_to(std::move(subspace));
       r.space_seconds += phase.end(std::to_string(r.iso_lines.constrained_edges) + " of " +
                                    std::to_string(r.iso_lines.feature_edges) + " feature edges, " +
@@ -669,7 +670,7 @@ private:
       {
         Linear_subspace subspace;
         const std::size_t before = r.iso_lines.released_for_layout;
-        compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines);
+        compute_iso_line_subspace(tm, *problem, *iso_features, subspace, &r.iso_lines, 30., options.boundary_iso_lines);
         space.restrict_to(std::move(subspace));
         r.iso_lines.feature_edges = features;
         r.iso_lines.released_for_layout = before + released;
