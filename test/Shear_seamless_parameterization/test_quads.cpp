@@ -667,8 +667,9 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
 // With the ears' crosses at equal angles to both edges (Cross_field_options::
 // boundary_ear_corners, which boundary_iso_lines turns on) and the boundary edges winning the
 // conflicts, every boundary edge is axis-aligned in the map, and an open quad mesh comes out at
-// 3000 quads targeted (53k quads after the refinements; at 1000 every grid size still flips a
-// few triangles near its 115 cones, the rounding's problem of note 36)
+// 3000 quads targeted (every grid size flips a few triangles near its 115 cones, the rounding's
+// problem of note 36, and the untangling with the integers fixed then succeeds at the first:
+// 53k quads; at 1000 quads targeted it does not)
 TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
 {
   Mesh m;
