@@ -123,17 +123,18 @@ TEST(Cross_field, flat_square_with_boundary_alignment_has_its_corners_as_cones)
   }
 }
 
-// Cross_field_options::boundary_ear_corners: a regular octagon fanned from one vertex has two
-// ears (faces with two boundary edges) whose boundary corner is 135 degrees. Fixed to its
-// longest edge (the default) an ear's other boundary edge is 45 degrees off both axes; with the
-// option the cross makes 22.5 degrees with each, so that both can be iso-lines (a convex corner
-// of the map); the faces with one boundary edge stay aligned with it either way
+// Cross_field_options::boundary_ear_corners: a regular hexagon fanned from one vertex has two
+// ears (faces with two boundary edges) whose boundary corner is 120 degrees. Fixed to its
+// longest edge (the default) an ear's other boundary edge is 30 degrees off the nearer axis;
+// with the option the cross makes 15 degrees with each and puts them on different axes (the
+// other cross at equal angles, an axis on the bisector, would give 30 and 30 on one axis: a
+// flat triangle in the map); the faces with one boundary edge stay aligned with it either way
 TEST(Cross_field, boundary_ear_corners_give_ears_equal_angles_to_both_edges)
 {
   Mesh m;
   std::vector<Vertex> v;
-  for(int k = 0; k < 8; ++k) v.push_back(m.add_vertex(Kernel::Point_3(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0.)));
-  for(int k = 1; k < 7; ++k) ASSERT_TRUE(m.add_face(v[0], v[std::size_t(k)], v[std::size_t(k + 1)]) != Mesh::null_face());
+  for(int k = 0; k < 6; ++k) v.push_back(m.add_vertex(Kernel::Point_3(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0.)));
+  for(int k = 1; k < 5; ++k) ASSERT_TRUE(m.add_face(v[0], v[std::size_t(k)], v[std::size_t(k + 1)]) != Mesh::null_face());
   auto sharp = m.add_property_map<Edge, bool>("e:ear_sharp", false).first;
   auto angle = m.add_property_map<Face, double>("f:ear_angle", 0.).first;
   for(bool on : {false, true})
@@ -148,11 +149,14 @@ TEST(Cross_field, boundary_ear_corners_give_ears_equal_angles_to_both_edges)
       const auto a0 = m.point(source(h0, m)), b0 = m.point(target(h0, m));
       const double dir = std::atan2(b0.y() - a0.y(), b0.x() - a0.x()) + get(angle, f);  // the cross, in the plane
       std::vector<double> off;  // degrees between each boundary edge and the nearer axis
+      std::vector<long> axis;   // the parity of that axis (0: the cross's first, 1: its second)
       for(auto h : CGAL::halfedges_around_face(h0, m))
       {
         if(!is_border(opposite(h, m), m)) continue;
         const auto a = m.point(source(h, m)), b = m.point(target(h, m));
-        off.push_back(std::abs(std::remainder(dir - std::atan2(b.y() - a.y(), b.x() - a.x()), M_PI / 2)) * 180. / M_PI);
+        const double d = std::atan2(b.y() - a.y(), b.x() - a.x()) - dir;
+        off.push_back(std::abs(std::remainder(d, M_PI / 2)) * 180. / M_PI);
+        axis.push_back(((std::lround(d / (M_PI / 2)) % 2) + 2) % 2);
       }
       if(off.size() == 1) EXPECT_LT(off[0], 1e-9);
       if(off.size() != 2) continue;
@@ -160,13 +164,14 @@ TEST(Cross_field, boundary_ear_corners_give_ears_equal_angles_to_both_edges)
       const double lo = (std::min)(off[0], off[1]), hi = (std::max)(off[0], off[1]);
       if(on)
       {
-        EXPECT_NEAR(lo, 22.5, 1e-9);
-        EXPECT_NEAR(hi, 22.5, 1e-9);
+        EXPECT_NEAR(lo, 15., 1e-9);
+        EXPECT_NEAR(hi, 15., 1e-9);
+        EXPECT_NE(axis[0], axis[1]);
       }
       else
       {
         EXPECT_LT(lo, 1e-9);
-        EXPECT_NEAR(hi, 45., 1e-9);
+        EXPECT_NEAR(hi, 30., 1e-9);
       }
     }
     EXPECT_EQ(ears, 2);

@@ -1530,7 +1530,7 @@ TEST(Feature_iso_lines, fandisk_feature_curves_are_iso_lines)
 // 18 -> 0, conflicts 8 -> 12: an ear's two edges now fall on one axis, which one triangle
 // cannot keep - the ears need Cross_field_options::boundary_ear_corners too, see
 // QuadPipeline.BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
-TEST(Feature_iso_lines, boundary_first_constrains_every_boundary_edge)
+TEST(Feature_iso_lines, boundary_first_leaves_no_boundary_edge_misaligned)
 {
   Mesh m;
   std::string message;

@@ -666,15 +666,17 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
 // longer one, the other 31-44 degrees off) and 8 in conflict with a feature edge of their face.
 // With the ears' crosses at equal angles to both edges (Cross_field_options::
 // boundary_ear_corners, which boundary_iso_lines turns on) and the boundary edges winning the
-// conflicts, every boundary edge is axis-aligned in the map, and an open quad mesh comes out at
-// 3000 quads targeted (every grid size flips a few triangles near its 115 cones, the rounding's
-// problem of note 36, and the untangling with the integers fixed then succeeds at the first:
-// 53k quads; at 1000 quads targeted it does not)
+// conflicts, every boundary edge is axis-aligned in the map, and, with the settings of
+// `--quads`, an open quad mesh comes out at 3000 quads targeted: every grid size flips a few
+// triangles near its 115 cones (the rounding's problem of note 36) and the untangling with the
+// integers fixed then succeeds at the finest, h = 0.75^5 of the first (53k quads); it covers
+// the surface once (the quads' area is the input's); at 1000 quads targeted it does not
 TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
 {
   Mesh m;
   SSP::Parameterization_options options;
   options.boundary_iso_lines = true;
+  options.max_cone_index = 2;  // (as ssp_parameterize --quads)
   SSP::Parameterization_report pr;
   UV_map uv = parameterize_demo("mech-holes-shark.off", options, m, pr);
   ASSERT_EQ(pr.code, SSP::OK) << pr.message;
@@ -703,6 +705,24 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
                                                      CGAL::halfedges_around_face(h, quads).end()))
       ++loops;
   EXPECT_EQ(loops, 4u);  // the input's 4 boundary loops
+  // the quads' area (each 0.5 |d1 x d2| of its diagonals) against the input's
+  auto quad_area = [](const Mesh& q) {
+    double a = 0.;
+    for(auto f : q.faces())
+    {
+      std::vector<Point_3> p;
+      for(auto v : CGAL::vertices_around_face(q.halfedge(f), q)) p.push_back(q.point(v));
+      a += 0.5 * std::sqrt(CGAL::cross_product(p[2] - p[0], p[3] - p[1]).squared_length());
+    }
+    return a;
+  };
+  double input_area = 0.;
+  for(auto f : m.faces())
+  {
+    const auto h = m.halfedge(f);
+    input_area += std::sqrt(CGAL::squared_area(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))));
+  }
+  EXPECT_NEAR(quad_area(quads), input_area, 0.01 * input_area);
 }
 
 // The affine subspace of the re-optimization: {y : R y = R y0}, y = N z + offset. Every point

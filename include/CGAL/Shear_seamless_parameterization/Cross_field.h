@@ -44,8 +44,10 @@ struct Cross_field_options
   /// iso-lines, on different ones, since on one iso-line the triangle would be flat: the ear's
   /// corner becomes a convex corner of the map (90 degrees). Aligned with one edge only, the
   /// other was 31-44 degrees off (mech-holes-shark.off: 18 such edges, whose faces have
-  /// corners of 31-44 or 136-149 degrees), too far to be made an iso-line. The pipeline turns
-  /// it on with `Parameterization_options::boundary_iso_lines`.
+  /// corners of 31-44 or 136-149 degrees), too far to be made an iso-line. It takes
+  /// precedence over a sharp third edge of the ear (that feature edge is then not aligned).
+  /// The pipeline turns it on with `Parameterization_options::boundary_iso_lines`; only this
+  /// function reads it (`compute_cross_field_with_cones()` and given fields keep their crosses).
   bool boundary_ear_corners = false;
   /// weight of the soft alignment to principal curvature directions (paper, Fig. 11);
   /// 0 switches it off. It is relative to the smoothness term (both are area-normalized).
@@ -71,7 +73,8 @@ struct Cross_field_statistics
   /// largest distance of an interior vertex's computed index to its integer (a round-off check)
   double max_index_residual = 0.;
   /// the same on the boundary, where it is not round-off: a face with two boundary edges is
-  /// aligned with one of them only, so the index of their common vertex is rounded
+  /// aligned with one of them only (with `boundary_ear_corners`, with neither), so the index of
+  /// the vertices of its boundary edges is rounded
   double max_boundary_index_residual = 0.;
   int power_iterations = 0;           ///< inverse power iterations done (0 with constraints: one solve)
   double field_seconds = 0.;          ///< time of the field solve
@@ -196,7 +199,8 @@ std::vector<std::complex<double>> curvature_directions(const TriangleMesh& tm, c
 ///
 /// Without constraints this is the eigenvector of the smallest eigenvalue (inverse power
 /// iteration, one sparse factorization). Faces with a sharp or boundary edge are fixed to that
-/// edge's direction (the longest one if several); the others then follow from one sparse
+/// edge's direction (the longest one if several; faces with two boundary edges at equal angles
+/// to both with `Cross_field_options::boundary_ear_corners`); the others then follow from one sparse
 /// solve. The optional curvature term adds `w sum_f A_f |z_f - q_f|^2` with `q_f` the
 /// principal directions weighted by anisotropy.
 /// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map

@@ -221,7 +221,9 @@ std::size_t release_features_near_flipped_faces(const TriangleMesh& tm, const Se
 ///        however far its image is from the nearer axis (at most 45 degrees), and of two edges
 ///        in conflict (one triangle, or one acute corner, on the same axis) the other is
 ///        dropped. For quad meshes, whose boundary must be made of quad edges, while an interior
-///        feature that is not an iso-line costs only alignment
+///        feature that is not an iso-line costs only alignment. (A curve whose constraints
+///        flatten a triangle is still released, boundary or not; so are edges the pipeline
+///        releases for its layout.)
 /// \return `OK`
 template <class TriangleMesh, class EdgeBoolMap>
 Error_code compute_iso_line_subspace(const TriangleMesh& tm, const Seamless_problem<TriangleMesh>& problem,
