@@ -1526,7 +1526,8 @@ TEST(Feature_iso_lines, fandisk_feature_curves_are_iso_lines)
 // mech-holes-shark.off, with the field of the defaults (an ear aligned with its longest edge
 // only), 18 boundary edges of ears are 31-44 degrees off their axis and 8 edges are dropped in
 // conflicts; with boundary_first no boundary edge is dropped as misaligned (each goes on its
-// nearer axis) nor for a feature edge (measured: 283 -> 297 of 309 constrained, misaligned
+// nearer axis; asserted here through the counts only, edge by edge in the QuadPipeline test
+// below) (measured: 283 -> 297 of 309 constrained, misaligned
 // 18 -> 0, conflicts 8 -> 12: an ear's two edges now fall on one axis, which one triangle
 // cannot keep - the ears need Cross_field_options::boundary_ear_corners too, see
 // QuadPipeline.BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
