@@ -26,7 +26,8 @@ set(SSP_EXAMPLES
   user_seams         # the seams of one run given to a second run with another energy
   start_from_obj     # a map read from an OBJ file (vt) as the start
   custom_energy      # an energy of your own, written with the chain-rule kit
-  custom_solver)     # solver traits of your own (a model of NewtonSolverTraits)
+  custom_solver      # solver traits of your own (a model of NewtonSolverTraits)
+  quad_mesh)         # parameterization_options_for_quads(), write_quads_of_seamless_map()
 set(SSP_EXAMPLE_MESH_default_pipeline elephant.off)
 set(SSP_EXAMPLE_MESH_field_and_seam_mesh eight.off)
 set(SSP_EXAMPLE_MESH_user_cones blobby.off)
@@ -34,6 +35,7 @@ set(SSP_EXAMPLE_MESH_user_seams elephant.off)
 set(SSP_EXAMPLE_MESH_start_from_obj elephant.off)
 set(SSP_EXAMPLE_MESH_custom_energy elephant.off)
 set(SSP_EXAMPLE_MESH_custom_solver elephant.off)
+set(SSP_EXAMPLE_MESH_quad_mesh fandisk.off)
 foreach(name IN LISTS SSP_EXAMPLES)
   add_executable(example_${name} example_${name}.cpp)
   target_link_libraries(example_${name} PRIVATE SSP::Shear_seamless_parameterization)

@@ -76,7 +76,8 @@ static void usage(std::ostream& out)
          "                   curvature directions, weight --curvature-weight, nearby cones merged, paper Fig. 11)\n"
          "  --curvature-weight W  weight of the curvature alignment, > 0 (default 1; needs --field curvature)\n"
          "  --merge-cones D  cancel pairs of opposite cones closer than D times the bounding box diagonal, >= 0\n"
-         "                   (default 0.05 with --field curvature, 0 = off with --field smooth)\n"
+         "                   (default 0.05 with --field curvature, 0 = off with --field smooth; with --quads\n"
+         "                   and no --merge-cones: the pairs closer than 1.5 quad sizes)\n"
          "  --input-uv       reduce the shear of the map given by the input OBJ's texture coordinates (vt per face\n"
          "                   corner; vertices duplicated along the seams are welded): its seams, cones and frames\n"
          "                   (the rotations of its Jacobians) are kept, it is the start, the energy is frame\n"
@@ -91,7 +92,8 @@ static void usage(std::ostream& out)
          "                   (along the axis of least extent, turned 25 and tilted 20 degrees)\n"
          "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ);\n"
          "                   the boundary edges are then iso-lines of the map too, and no cone has\n"
-         "                   index 3 (a quad vertex of valence 1; moved to a neighbour)\n"
+         "                   index 3 (a quad vertex of valence 1; moved to a neighbour), and opposite\n"
+         "                   cones closer than 1.5 quad sizes are cancelled (see --merge-cones)\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
          "  --quads-target N about N quads (default 1000)\n"
          "  --quads-png F    a picture of the quad mesh (PNG): its edges on the surface, each quad in\n"
@@ -208,6 +210,7 @@ struct Program
   int max_iterations = 100;
   bool compare = false, quiet = false, repair = false, input_uv = false;
   double curvature_weight = -1., merge_cones = -1.;  // -1: the default of the field
+  bool merge_cones_given = false;                     // --merge-cones (then --quads adds no merge of its own)
   std::string quads_obj;             // --quads
   std::string quads_png;             // --quads-png
   SSP::Integer_grid_options quad_options;
@@ -257,7 +260,7 @@ struct Program
           throw ssp_cli::Usage_error("--field: '" + field + "' is not smooth or curvature");
       }
       else if(a == "--curvature-weight") curvature_weight = ssp_cli::parse_double(a, args.value(), 1e-12, 1e12);
-      else if(a == "--merge-cones") merge_cones = ssp_cli::parse_double(a, args.value(), 0., 10.);
+      else if(a == "--merge-cones") { merge_cones = ssp_cli::parse_double(a, args.value(), 0., 10.); merge_cones_given = true; }
       else if(a == "--input-uv") input_uv = true;
       else if(a == "--compare") compare = true;
       else if(a == "--repair") repair = true;
@@ -359,7 +362,8 @@ struct Program
     {
       const SSP::Quad_mesh_output& q = *quad_result;
       o << "{\"ok\": " << (q.grid.ok && q.extraction.ok() ? "true" : "false") << ", \"quad_size\": " << json_number(q.grid.quad_size)
-        << ", \"quantizations\": " << q.grid.attempts << ", \"quads\": " << q.extraction.quads << ", \"vertices\": "
+        << ", \"quantizations\": " << q.grid.attempts << ", \"rounding_moves\": " << q.grid.rounding_moves
+        << ", \"flipped_faces\": " << q.grid.flipped_faces << ", \"quads\": " << q.extraction.quads << ", \"vertices\": "
         << q.extraction.vertices << ", \"irregular_vertices\": " << q.extraction.irregular_vertices.size()
         << ", \"genus\": " << q.extraction.genus << ", \"closed\": " << (q.extraction.closed ? "true" : "false")
         << ", \"reoptimization_iterations\": " << q.grid.optimization.iterations << ", \"reoptimization_kept\": "
@@ -394,10 +398,6 @@ struct Program
                           : feature_edges == "polylines" ? SSP::Feature_edges::User : SSP::Feature_edges::Detected_and_user;
     options.align_to_features = features != "off";
     options.feature_iso_lines = features == "iso";
-    // a quad mesh's boundary is made of quad edges: the map's boundary must be iso-lines
-    options.boundary_iso_lines = !quads_obj.empty();
-    // and no cone of index 3 (a quad vertex of valence 1: sh1.stl's spikes)
-    if(!quads_obj.empty()) options.max_cone_index = 2;
     // the rounded map is re-optimized with the run's energy
     quad_options.optimization.regularizer = options.regularizer;
     quad_options.optimization.shear_weight = options.shear_weight;
@@ -428,6 +428,10 @@ struct Program
     if(SSP::read_triangle_mesh(input, sm, read_options, &read_report, &message) != SSP::OK)
       return fail(input + ": " + message);
     read_notes = read_report.notes;
+    // for a quad mesh: the boundary on iso-lines, no cone of index 3 (a quad vertex of valence 1:
+    // sh1.stl's spikes) and, unless --merge-cones says otherwise, the opposite cones closer than
+    // 1.5 quad sizes cancelled (parameterization_options_for_quads())
+    if(!quads_obj.empty()) options = SSP::parameterization_options_for_quads(sm, quad_options, options, merge_cones_given ? 0. : 1.5);
     for(const std::string& note : read_notes) log("input: " + note);
     auto corner_uv = sm.add_property_map<halfedge_descriptor, Point_2>("h:uv").first;
 

@@ -654,6 +654,34 @@ TEST(Given_map, vertices_at_the_same_position_are_welded_with_their_uvs_kept)
   EXPECT_EQ(num_vertices(m), 6u);
 }
 
+// merge_nearby_cones() on horse.ply, whose vertex 14451 (an angle defect near 2 pi) has real
+// index -4 in the smooth field where compute_matchings_and_cones() gives 0: the merge's check
+// compared the result's real indices with the cone indices and refused every merge on the mesh
+// ("the merge of nearby cones failed", so ssp_parameterize --quads, which merges pairs within
+// 1.5 quad sizes, refused horse); it now checks that each real index changes by the quarter
+// turns moved to the vertex.
+TEST(Given_map, shared_merge_on_horse_with_a_vertex_of_real_index_minus_four)
+{
+  if(!std::ifstream(shared_dir + "/README.md").good()) GTEST_SKIP() << "shared meshes not found at " << shared_dir;
+  Mesh m;
+  SSP::Read_report report;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(shared_dir + "/horse.ply", m, SSP::Read_options(), &report, &msg), SSP::OK) << msg;
+  auto uv = m.add_property_map<halfedge_descriptor, Kernel::Point_2>("h:uv").first;
+  SSP::Parameterization_options o;
+  o.field.cone_merge_distance = 0.01;
+  o.optimize = false;
+  SSP::Parameterization_report r;
+  ASSERT_EQ(SSP::parameterize(m, uv, o, &r), SSP::OK) << r.message;
+  std::printf("[merge] horse: %zu pairs merged, %zu cones, %zu flipped\n", r.field.merged_cone_pairs, r.field.cones, r.flipped_faces);
+  EXPECT_GT(r.field.merged_cone_pairs, 0u);
+  EXPECT_EQ(r.flipped_faces, 0u);
+  std::size_t cones = 0;
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+  for(vertex_descriptor v : vertices(m)) cones += get(cone, v) != 0;
+  EXPECT_EQ(cones, r.field.cones);
+}
+
 // Cross_field_options::cone_merge_distance in the pipeline: a curvature-aligned field with
 // nearby cones merged has fewer cones, the layout is flip-free on it.
 TEST(Given_map, pipeline_merges_nearby_cones_of_a_curvature_field)

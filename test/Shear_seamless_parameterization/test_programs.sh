@@ -617,6 +617,23 @@ PY
   [ ! -e q3.obj ] || fail "a refused run wrote q3.obj"
 }
 
+# --quads cancels the opposite cones closer than 1.5 quad sizes (parameterization_options_for_quads);
+# --merge-cones, given, replaces that (0: every cone of the smooth field kept)
+case_quads_merge_cones_at_the_quad_scale() {
+  F="$DEMO/fandisk.off"
+  "$P" "$F" --quiet --quads q.obj --json q.json > out.txt || fail "--quads on fandisk failed: $(cat out.txt)"
+  "$P" "$F" --quiet --quads q0.obj --merge-cones 0 --json q0.json > out0.txt || fail "--quads --merge-cones 0 failed: $(cat out0.txt)"
+  "$P" "$F" --quiet --max-iterations 0 --json plain.json > outp.txt || fail "fandisk without --quads failed"
+  merged=$(json q.json "j['runs'][-1]['merged_cone_pairs']"); kept=$(json q0.json "j['runs'][-1]['merged_cone_pairs']")
+  cones=$(json q.json "j['runs'][-1]['cones']"); all=$(json q0.json "j['runs'][-1]['cones']")
+  [ "$merged" -gt 0 ] && [ "$kept" = 0 ] && [ "$cones" -lt "$all" ] ||
+    fail "--quads merged $merged pairs ($cones cones), --merge-cones 0 $kept ($all cones)"
+  [ "$(json plain.json "j['runs'][-1]['merged_cone_pairs']")" = 0 ] || fail "a run without --quads merged cones"
+  [ "$(json q.json "j['quads']['ok']")" = True ] && [ "$(json q0.json "j['quads']['ok']")" = True ] ||
+    fail "no quad mesh: $(json q.json "j['quads']") / $(json q0.json "j['quads']")"
+  grep -q "cones closer than 1.5 quad sizes" <("$P" --help 2>&1) || fail "--help does not say what --quads merges"
+}
+
 # ---- with ../shared ------------------------------------------------------------------------
 
 case_features_iso_align_off_and_feature_angle() {

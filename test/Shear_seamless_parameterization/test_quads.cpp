@@ -5,6 +5,7 @@
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <CGAL/Shear_seamless_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_map.h>
@@ -587,6 +588,7 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
     go.max_untangling_rounds = untangling;
     go.max_homotopy_steps = 0;  // the stiffening alone
     go.consistent_rounding = false;  // and the cones' separation (repairs) as it was
+    go.max_rounding_moves = 0;
     Mesh quads;
     return SSP::quad_mesh_from_seamless_map(m, uv, quads, go);
   };
@@ -837,12 +839,14 @@ TEST(QuadPipeline, ReoptimizationWithIntegersFixed)
 }
 
 // Integer_grid_options::max_untangling_rounds: on CGAL's holes.off (boundary iso-lines) at 1000
-// quads, one grid size, the rounded map still flips after the stiffening; untangled with its
+// quads, one grid size, the greedy integers' map (no rounding moves) still flips after the
+// stiffening; untangled with its
 // integers fixed it is flip-free at that size but winds vertices a full turn (UV angle sums
 // changed by 2 pi: why its cells were not all quads), which compute_integer_grid_map() refuses
 // (Integer_grid_report::wound_vertices, named in the message; the untangling runs only when
 // every grid size flipped, so there is no finer grid to go on to); one round is not enough to
-// untangle it. (No shared or demo mesh was found whose untangled map winds nothing.)
+// untangle it. (No shared or demo mesh was found whose untangled map winds nothing.) With the
+// rounding moves (the default) the integers of that grid size give a valid map at once.
 TEST(QuadPipeline, UntanglingWithIntegersFixed)
 {
   Mesh m;
@@ -853,11 +857,12 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   ASSERT_EQ(pr.code, SSP::OK) << pr.message;
   SSP::Seamless_space<Mesh> space;
   ASSERT_EQ(space_of_run(m, space), SSP::OK);
-  auto run = [&](int rounds) {
+  auto run = [&](int rounds, int moves = 0) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
     go.max_untangling_rounds = rounds;
     go.max_homotopy_steps = 0;  // the untangling alone
+    go.max_rounding_moves = moves;  // and the greedy integers
     UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
     const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
     m.remove_property_map(grid);
@@ -882,6 +887,16 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   EXPECT_LE(untangled.untangling_rounds, 30);
   EXPECT_EQ(untangled.attempts, 1);
   EXPECT_EQ(untangled.quad_size, none.quad_size);
+  // the integers changed by the rounding moves (Integer_grid_options::max_rounding_moves, on by
+  // default) admit a flip-free map at this grid size: no untangling, nothing wound
+  const SSP::Integer_grid_report moved = run(0, SSP::Integer_grid_options().max_rounding_moves);
+  std::cout << "with the rounding moves: " << moved.rounding_moves << " moves, " << (moved.ok ? "ok" : moved.message) << std::endl;
+  EXPECT_TRUE(moved.ok) << moved.message;
+  EXPECT_GT(moved.rounding_moves, 0);
+  EXPECT_EQ(moved.flipped_faces, 0u);
+  EXPECT_EQ(moved.wound_vertices, 0u);
+  EXPECT_FALSE(moved.untangled);
+  EXPECT_EQ(moved.quad_size, none.quad_size);
 }
 
 // Integer_grid_options::max_homotopy_steps and homotopy_iterations at one grid size where the
@@ -905,6 +920,7 @@ TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
     go.quad_size = 0.0336;
     go.max_refinements = 0;
     go.max_untangling_rounds = 0;
+    go.max_rounding_moves = 0;  // the greedy integers (the moves change them: their own test)
     go.max_homotopy_steps = steps;
     go.homotopy_iterations = iterations;
     UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
@@ -976,6 +992,8 @@ TEST(QuadPipeline, ConsistentRoundingKeepsACoarserGrid)
   auto run = [&](bool consistent, SSP::Quad_extraction_report& q) {
     SSP::Integer_grid_options go;
     go.consistent_rounding = consistent;
+    // the rounding alone: with the rounding moves both take 4 grid sizes here (5619 / 5544 quads)
+    go.max_rounding_moves = 0;
     Mesh quads;
     return SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &q);
   };
@@ -992,6 +1010,136 @@ TEST(QuadPipeline, ConsistentRoundingKeepsACoarserGrid)
   EXPECT_LT(qc.quads, qn.quads);
   EXPECT_EQ(qc.genus, 3);
   EXPECT_TRUE(qc.closed);
+}
+
+// Integer_grid_options::max_rounding_moves and rounding_candidates at one grid size of
+// elephant.off (1000 quads) where the greedy rounding's integers flip triangles: without the
+// stiffening and the untangling, the moves of single integers by +-1 lower the number of
+// flipped faces; 0 moves leave the greedy integers, and one candidate per move (the largest
+// gradient entry only) is a narrower search than eight.
+TEST(QuadPipeline, RoundingMovesLowerTheFlipsOfTheGreedyIntegers)
+{
+  Mesh m;
+  SSP::Parameterization_report pr;
+  UV_map uv = parameterize_demo("elephant.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
+  SSP::Seamless_space<Mesh> space;
+  ASSERT_EQ(space_of_run(m, space), SSP::OK);
+  EXPECT_EQ(SSP::Integer_grid_options().max_rounding_moves, 100);
+  EXPECT_EQ(SSP::Integer_grid_options().rounding_candidates, 8);
+  auto run = [&](int moves, int candidates) {
+    SSP::Integer_grid_options go;
+    go.max_refinements = 0;
+    go.max_stiffening_rounds = 0;
+    go.max_untangling_rounds = 0;
+    go.max_rounding_moves = moves;
+    go.rounding_candidates = candidates;
+    UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
+    const SSP::Integer_grid_report g = SSP::compute_integer_grid_map(m, space, uv, grid, go);
+    m.remove_property_map(grid);
+    return g;
+  };
+  const SSP::Integer_grid_report off = run(0, 8), one = run(100, 1), on = run(100, 8), few = run(1, 8);
+  std::cout << "elephant at 1000 quads, greedy integers: " << off.flipped_faces << " flipped; 1 candidate: "
+            << one.rounding_moves << " moves, " << one.flipped_faces << " flipped; 8 candidates: " << on.rounding_moves
+            << " moves, " << on.flipped_faces << " flipped; at most 1 move: " << few.flipped_faces << std::endl;
+  ASSERT_GT(off.flipped_faces, 0u);
+  EXPECT_EQ(off.rounding_moves, 0);
+  EXPECT_GT(on.rounding_moves, 0);
+  EXPECT_LT(on.flipped_faces, off.flipped_faces);
+  EXPECT_EQ(few.rounding_moves, 1);
+  EXPECT_LE(on.flipped_faces, few.flipped_faces);
+  EXPECT_LT(few.flipped_faces, off.flipped_faces);
+  EXPECT_TRUE(one.rounding_moves != on.rounding_moves || one.flipped_faces != on.flipped_faces);
+  for(const SSP::Integer_grid_report* g : {&off, &one, &on, &few}) EXPECT_EQ(g->quad_size, off.quad_size);
+}
+
+// parameterization_options_for_quads() and Cross_field_options::cone_merge_length on CGAL's
+// mannequin-devil.off: its smooth field has 157 cones, many in +1/-1 pairs a fraction of a
+// grid unit apart at 1000 quads, which the rounding puts on integer points in an order no
+// injective map keeps (refused down to h / 4). The options for quads cancel the pairs within
+// 1.5 quad sizes (as cone_merge_distance would at the same length relative to the diagonal),
+// and the quad mesh comes out, with valence 4 - index at the remaining interior cones.
+TEST(QuadPipeline, OptionsForQuadsMergeConesAtTheQuadScale)
+{
+  Mesh m;
+  read_demo("mannequin-devil.off", m);
+  SSP::Integer_grid_options go;  // 1000 quads
+  double area = 0.;
+  for(face_descriptor f : m.faces())
+  {
+    const halfedge_descriptor h = m.halfedge(f);
+    area += std::sqrt(CGAL::squared_area(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))));
+  }
+  const double h = SSP::initial_quad_size(m, go);
+  EXPECT_NEAR(h, std::sqrt(area / 1000.), 1e-9 * h);
+  SSP::Integer_grid_options sized = go;
+  sized.quad_size = 0.7;
+  EXPECT_EQ(SSP::initial_quad_size(m, sized), 0.7);
+  const SSP::Parameterization_options q = SSP::parameterization_options_for_quads(m, go);
+  EXPECT_TRUE(q.boundary_iso_lines);
+  EXPECT_EQ(q.max_cone_index, 2);
+  EXPECT_DOUBLE_EQ(q.field.cone_merge_length, 1.5 * h);
+  EXPECT_DOUBLE_EQ(SSP::parameterization_options_for_quads(m, sized).field.cone_merge_length, 1.05);
+  EXPECT_EQ(SSP::parameterization_options_for_quads(m, go, SSP::Parameterization_options(), 0.).field.cone_merge_length, 0.);
+  SSP::Parameterization_options merging;
+  merging.field.cone_merge_distance = 0.02;
+  EXPECT_EQ(SSP::parameterization_options_for_quads(m, go, merging).field.cone_merge_length, 0.);
+  EXPECT_EQ(SSP::parameterization_options_for_quads(m, go, merging).field.cone_merge_distance, 0.02);
+
+  // the length against the same distance relative to the bounding box diagonal (field only)
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  auto field_only = [&](double length, double distance) {
+    Mesh copy = m;
+    SSP::Parameterization_options o = q;
+    o.optimize = false;
+    o.feature_iso_lines = false;
+    o.boundary_iso_lines = false;
+    o.field.cone_merge_length = length;
+    o.field.cone_merge_distance = distance;
+    UV_map cuv = corner_uv(copy);
+    SSP::Parameterization_report r;
+    r.code = SSP::parameterize(copy, cuv, o, &r);
+    return r;
+  };
+  const SSP::Parameterization_report by_length = field_only(1.5 * h, 0.), by_distance = field_only(0., 1.5 * h / diagonal),
+                                     none = field_only(0., 0.), bad = field_only(-1., 0.);
+  ASSERT_EQ(by_length.code, SSP::OK) << by_length.message;
+  ASSERT_EQ(by_distance.code, SSP::OK) << by_distance.message;
+  ASSERT_EQ(none.code, SSP::OK) << none.message;
+  EXPECT_EQ(bad.code, SSP::ERROR_WRONG_PARAMETER);
+  std::cout << "mannequin-devil: " << none.field.cones << " cones; pairs within 1.5 h = " << 1.5 * h << " cancelled: "
+            << by_length.field.merged_cone_pairs << ", " << by_length.field.cones << " cones" << std::endl;
+  EXPECT_GT(none.field.cones, 150u);
+  EXPECT_EQ(none.field.merged_cone_pairs, 0u);
+  EXPECT_GT(by_length.field.merged_cone_pairs, 20u);
+  EXPECT_EQ(by_length.field.merged_cone_pairs, by_distance.field.merged_cone_pairs);
+  EXPECT_EQ(by_length.field.cones, by_distance.field.cones);
+  EXPECT_LT(by_length.field.cones + 40, none.field.cones);
+
+  // the whole run with the options for quads: a valid quad mesh
+  SSP::Parameterization_report pr;
+  UV_map uv = corner_uv(m);
+  ASSERT_EQ(SSP::parameterize(m, uv, q, &pr), SSP::OK) << pr.message;
+  EXPECT_EQ(pr.field.merged_cone_pairs, by_length.field.merged_cone_pairs);
+  Mesh quads;
+  SSP::Quad_extraction_report qe;
+  const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &qe);
+  std::cout << "quads: " << (g.ok ? "ok" : g.message) << ", " << qe.quads << " quads at h " << g.quad_size << " ("
+            << g.attempts << " quantizations), genus " << qe.genus << std::endl;
+  ASSERT_TRUE(g.ok) << g.message;
+  EXPECT_TRUE(qe.manifold);
+  EXPECT_EQ(qe.genus, 0);
+  EXPECT_FALSE(qe.closed);
+  EXPECT_GT(qe.quads, 900u);
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+  for(std::size_t i = 0; i < qe.vertices; ++i)
+  {
+    if(qe.input_vertex[i] < 0 || qe.on_boundary[i]) continue;
+    EXPECT_EQ(qe.valence[i], 4 - cone[vertex_descriptor(Mesh::size_type(qe.input_vertex[i]))]) << "quad vertex " << i;
+  }
 }
 
 } // namespace

@@ -61,6 +61,11 @@ struct Cross_field_options
   /// which the pipeline calls after `compute_matchings_and_cones()`; 0 (the default) switches
   /// it off. Meant for curvature-aligned fields, whose noise makes many close dipoles.
   double cone_merge_distance = 0.;
+  /// the same as an absolute length (in the mesh's units, along mesh edges): pairs closer than
+  /// the larger of `cone_merge_length` and `cone_merge_distance` times the diagonal are
+  /// cancelled; 0 (the default) switches it off. For quad meshes the scale is the quad size,
+  /// not the mesh's extent: `parameterization_options_for_quads()` sets it to a multiple of it.
+  double cone_merge_length = 0.;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationField
@@ -995,9 +1000,13 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
     put(matching, e, ((kh % 4) + 4) % 4);
   }
   for(std::size_t fi = 0; fi < nf; ++fi) put(face_angle, idx.face_list[fi], a[fi]);
-  // the cones of the result follow from it (checked)
-  std::vector<int> check(nv, 0);
-  {
+  // the cones of the result follow from it (checked): the real index of every vertex, from the
+  // angle residuals, changes by the quarter turns moved there. (Compared as changes, not as
+  // values: at a vertex whose angle defect is near 2 pi, horse.ply's vertex 14451, the real
+  // index of the input field is -4 where compute_matchings_and_cones() gives 0.)
+  auto real_indices = [&](const std::vector<double>& angle, const std::vector<int>& lift, const std::vector<int>& turned,
+                          const std::vector<int>& fallback) {
+    std::vector<int> out(nv, 0);
     std::vector<double> eps(idx.halfedge_list.size(), 0.);
     for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
     {
@@ -1005,24 +1014,27 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
       const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
       if(is_border(h, tm) || is_border(o, tm)) continue;
       const std::size_t f = idx.f(face(h, tm)), g = idx.f(face(o, tm));
-      const int kh = k[idx.h(h)] - (turns[g] - turns[f]);
-      eps[idx.h(h)] = a[g] - a[f] - geo.transport[idx.h(h)] - kh * quarter;
+      const int kh = lift[idx.h(h)] - (turned[g] - turned[f]);
+      eps[idx.h(h)] = angle[g] - angle[f] - geo.transport[idx.h(h)] - kh * quarter;
       eps[idx.h(o)] = -eps[idx.h(h)];
     }
     for(std::size_t vi = 0; vi < nv; ++vi)
     {
       double real_index = 0.;
       if(internal::real_vertex_index(tm, idx, geo, eps, idx.vertex_list[vi], real_index))
-        check[vi] = int(std::lround(real_index));
+        out[vi] = int(std::lround(real_index));
       else
-        check[vi] = index_of[vi];
+        out[vi] = fallback[vi];
     }
-  }
+    return out;
+  };
+  std::vector<int> index_before(nv, 0);
+  for(std::size_t vi = 0; vi < nv; ++vi) index_before[vi] = int(get(cone_index, idx.vertex_list[vi]));
+  const std::vector<int> check = real_indices(a, k, turns, index_of);
+  const std::vector<int> check_before = real_indices(a0, k_before, std::vector<int>(nf, 0), index_before);
   for(std::size_t vi = 0; vi < nv; ++vi)
-  {
-    if(check[vi] != index_of[vi]) return finish(ERROR_INVALID_FIELD);
-    put(cone_index, idx.vertex_list[vi], index_of[vi]);
-  }
+    if(check[vi] - check_before[vi] != index_of[vi] - index_before[vi]) return finish(ERROR_INVALID_FIELD);
+  for(std::size_t vi = 0; vi < nv; ++vi) put(cone_index, idx.vertex_list[vi], index_of[vi]);
   return finish(OK);
 }
 

@@ -6,6 +6,8 @@
 #define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_INTEGER_GRID_MAP_H
 
 #include <CGAL/Shear_seamless_parameterization/Initial_layout.h>
+#include <CGAL/Shear_seamless_parameterization/Parameterization_options.h>
+#include <CGAL/Shear_seamless_parameterization/Triangle_jacobian.h>
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_optimization.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
@@ -20,6 +22,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -60,6 +63,14 @@ struct Integer_grid_options
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
   /// quantization is redone with `h` times `refinement_factor`, at most this many times
   int max_refinements = 5;
+  /// when the rounded map flips triangles, at most this many *rounding moves* before the
+  /// stiffening: one fixed integer changed by +-1 at a time (the set of fixed unknowns kept),
+  /// among the `rounding_candidates` the gradient of a penalty on thin and flipped faces names,
+  /// taken when it lowers the number of non-positive faces (or keeps it and lowers the
+  /// penalty); 0: the greedy rounding's integers as they are
+  int max_rounding_moves = 100;
+  /// the integers tried per rounding move (see `max_rounding_moves`)
+  int rounding_candidates = 8;
   /// the factor of `h` for each refinement
   double refinement_factor = 0.75;
   /// when the map with the integers fixed flips triangles, the flipped faces' weight in the
@@ -103,6 +114,7 @@ struct Integer_grid_report
   std::size_t unsatisfiable = 0;   ///< dependent constraints left non-integral by the fixed ones
   std::size_t consistent_roundings = 0;  ///< unknowns rounded to a farther integer by `Integer_grid_options::consistent_rounding` (last pass)
   std::size_t repairs = 0;         ///< cones rounded to their other neighbour so as not to share a grid point with an adjacent cone
+  int rounding_moves = 0;          ///< integers changed by +-1 after the greedy rounding of the last quantization (`Integer_grid_options::max_rounding_moves`)
   std::size_t cones = 0;           ///< cone vertices (from the UV angle sums)
   std::size_t unaligned_boundary_edges = 0;  ///< boundary edges more than 20 degrees from a UV axis (not constrained)
   double max_rounding = 0.;        ///< the largest distance to its integer of a constraint when it was fixed
@@ -524,6 +536,122 @@ public:
     affine_problem(r.quad_size, R, y);
     r.optimization = reoptimize_integer_grid_map(tm, space, R, y, options.optimization);
     r.optimization.kept = r.optimization.ran && accept(y, r.quad_size, r);
+  }
+
+  // Rounding moves (Integer_grid_options::max_rounding_moves): the greedy rounding fixes each
+  // unknown by its own distance to an integer, so nearby cones that share no face can come out
+  // in the wrong order (mannequin-devil.off: three cones rounded collinear-turned, note 36),
+  // integers that no injective map has. With the set of fixed unknowns unchanged, the closest
+  // map is affine in their values b: z(b) = z* + H^-1 F^T S_FF^-1 (b - F z*), so moving one
+  // value by +-1 moves the map by a column of that operator (one dense and one sparse solve).
+  // Local search on b: the gradient of a penalty on faces thinner than a tenth of their input
+  // area (sum of tau_f - o_f over them, o_f twice the UV area) with respect to b (one adjoint
+  // solve) names the candidates, the `rounding_candidates` largest; each is tried at +-1 and
+  // the move that lowers the number of non-positive faces (exactly, after the snapping of the
+  // extraction), or keeps it and lowers the penalty, is taken. Returns the moves taken.
+  template <typename Solver_, typename Dense_solver>
+  int improve_rounding(const Eigen::SparseMatrix<double>& A, const Solver_& solver, const Dense_solver& P,
+                       const Eigen::SparseMatrix<double>& FF, const Eigen::SparseMatrix<double>& FFt,
+                       std::vector<double>& b, const std::vector<char>& movable, const Eigen::VectorXd& xs,
+                       Eigen::VectorXd& z) const
+  {
+    const int max_moves = options.max_rounding_moves, candidates = (std::max)(1, options.rounding_candidates);
+    if(max_moves <= 0 || b.empty()) return 0;
+    std::vector<std::array<std::size_t, 3>> corners;
+    for(auto f : faces(tm))
+    {
+      const auto h0 = halfedge(f, tm);
+      corners.push_back({space.wedge(h0), space.wedge(next(h0, tm)), space.wedge(next(next(h0, tm), tm))});
+    }
+    auto twice_area = [&](const Eigen::VectorXd& v, const std::array<std::size_t, 3>& c) {
+      const double u0 = v[Eigen::Index(2 * c[0])], v0 = v[Eigen::Index(2 * c[0] + 1)];
+      return (v[Eigen::Index(2 * c[1])] - u0) * (v[Eigen::Index(2 * c[2] + 1)] - v0) -
+             (v[Eigen::Index(2 * c[1] + 1)] - v0) * (v[Eigen::Index(2 * c[2])] - u0);
+    };
+    std::vector<double> tau(corners.size());
+    for(std::size_t f = 0; f < corners.size(); ++f) tau[f] = 0.1 * (std::max)(0., twice_area(xs, corners[f]));
+    struct Measure { std::size_t count = 0; double penalty = 0.; };
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+    auto measure = [&](const Eigen::VectorXd& v) {
+      double extent = 1.;
+      for(Eigen::Index i = 0; i < v.size(); ++i) extent = (std::max)(extent, std::abs(v[i]));
+      auto snap = [&](double t) { const double rt = std::round(t); return std::abs(t - rt) <= 1e-9 * extent ? rt : t; };
+      Measure ms;
+      for(std::size_t f = 0; f < corners.size(); ++f)
+      {
+        const double o = twice_area(v, corners[f]);
+        if(o < tau[f]) ms.penalty += tau[f] - o;
+        Epick::Point_2 p[3];
+        for(int k = 0; k < 3; ++k)
+          p[k] = Epick::Point_2(snap(v[Eigen::Index(2 * corners[f][k])]), snap(v[Eigen::Index(2 * corners[f][k] + 1)]));
+        ms.count += CGAL::orientation(p[0], p[1], p[2]) != CGAL::LEFT_TURN;
+      }
+      return ms;
+    };
+    auto better = [](const Measure& a, const Measure& c) {
+      return a.count < c.count || (a.count == c.count && a.penalty < c.penalty * (1. - 1e-9));
+    };
+    Eigen::VectorXd xz = A * z;
+    Measure current = measure(xz);
+    std::map<Eigen::Index, std::pair<Eigen::VectorXd, Eigen::VectorXd>> cache;  // b's entry -> (dz, A dz)
+    int moves = 0;
+    while(moves < max_moves && current.count > 0)
+    {
+      // d penalty / d b, by the adjoint: S_FF^-1 F H^-1 A^T (d penalty / d x)
+      Eigen::VectorXd gx = Eigen::VectorXd::Zero(xz.size());
+      for(std::size_t f = 0; f < corners.size(); ++f)
+      {
+        if(!(twice_area(xz, corners[f]) < tau[f])) continue;
+        for(int k = 0; k < 3; ++k)
+        {
+          const std::size_t a = corners[f][(k + 1) % 3], c = corners[f][(k + 2) % 3];
+          // d o / d (u_k, v_k) = (v_a - v_c, u_c - u_a) for (k, a, c) in cyclic order
+          gx[Eigen::Index(2 * corners[f][k])] -= xz[Eigen::Index(2 * a + 1)] - xz[Eigen::Index(2 * c + 1)];
+          gx[Eigen::Index(2 * corners[f][k] + 1)] -= xz[Eigen::Index(2 * c)] - xz[Eigen::Index(2 * a)];
+        }
+      }
+      const Eigen::VectorXd gb = P.solve(Eigen::VectorXd(FF * solver.solve(Eigen::VectorXd(A.transpose() * gx))));
+      std::vector<Eigen::Index> order;
+      for(Eigen::Index c = 0; c < gb.size(); ++c)
+        if(movable[std::size_t(c)] && gb[c] != 0.) order.push_back(c);
+      const std::size_t k = (std::min)(order.size(), std::size_t(candidates));
+      std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(k), order.end(),
+                        [&](Eigen::Index p, Eigen::Index q) { return std::abs(gb[p]) > std::abs(gb[q]); });
+      Measure best = current;
+      Eigen::Index best_c = -1;
+      double best_step = 0.;
+      for(std::size_t i = 0; i < k; ++i)
+      {
+        const Eigen::Index c = order[i];
+        auto it = cache.find(c);
+        if(it == cache.end())
+        {
+          if(cache.size() >= 64) cache.clear();
+          Eigen::VectorXd e = Eigen::VectorXd::Zero(gb.size());
+          e[c] = 1.;
+          Eigen::VectorXd dz = solver.solve(Eigen::VectorXd(FFt * P.solve(e)));
+          Eigen::VectorXd dx = A * dz;
+          it = cache.emplace(c, std::make_pair(std::move(dz), std::move(dx))).first;
+        }
+        for(double step : {-1., 1.})
+        {
+          const Measure ms = measure(xz + step * it->second.second);
+          if(better(ms, best)) { best = ms; best_c = c; best_step = step; }
+        }
+      }
+      if(best_c < 0) break;
+      const auto& col = cache.at(best_c);
+      b[std::size_t(best_c)] += best_step;
+      z += best_step * col.first;
+      xz += best_step * col.second;
+      current = best;
+      ++moves;
+#ifdef CGAL_SSP_QUAD_DEBUG
+      std::cerr << "  rounding move " << moves << ": entry " << best_c << " by " << best_step << ", " << current.count
+                << " non-positive faces, penalty " << current.penalty << "\n";
+#endif
+    }
+    return moves;
   }
 
   // complex unknown j < m: y_j; j == m: the global translation s
@@ -998,6 +1126,7 @@ public:
       r.rounded = 0;
       r.max_rounding = 0.;
       r.consistent_roundings = 0;
+      r.rounding_moves = 0;
       std::fill(column_value.begin(), column_value.end(), std::numeric_limits<double>::quiet_NaN());
       std::fill(face_weight.begin(), face_weight.end(), 1.);
       g = g0;
@@ -1171,6 +1300,7 @@ public:
       std::size_t best_flipped = std::size_t(-1);
       int best_round = 0;
       bool restored = false;
+      bool searched = false;  // the rounding moves were tried
       for(int stiffening = 0;; ++stiffening)
       {
         r.unsatisfiable = 0;
@@ -1272,6 +1402,21 @@ public:
               }
             }
           if(added > 0) { retry = true; break; }
+        }
+        if(stiffening == 0 && !searched && r.flipped_faces > 0 && r.unsatisfiable == 0 && base_block)
+        {
+          // integers that no injective map has (cones rounded out of order): moves of single
+          // integers by +-1 first, then the stiffening (improve_rounding())
+          searched = true;
+          std::vector<char> movable(fixed.size());
+          for(std::size_t c = 0; c < fixed.size(); ++c) movable[c] = !equality_column[columns[fixed[c]]];
+          r.rounding_moves = improve_rounding(A, solver, *base_block, FF, FFt, b, movable, xs, z);
+          if(r.rounding_moves > 0)
+          {
+            z = solve_with_integers(solver, zstar);
+            --stiffening;  // the new integers' map checked as the first round
+            continue;
+          }
         }
         if(r.flipped_faces < best_flipped) { best_flipped = r.flipped_faces; best_z = z; best_round = stiffening; }
         r.stiffening_rounds = best_round;
@@ -1544,7 +1689,8 @@ struct Quad_mesh_output
   {
     std::ostringstream s;
     s << "quads       h " << grid.quad_size << " (" << grid.attempts << " quantization" << (grid.attempts == 1 ? "" : "s")
-      << ", " << grid.rounded << " rounded, " << grid.implied << " implied integer constraints): " << extraction.quads
+      << ", " << grid.rounded << " rounded, " << grid.rounding_moves << " rounding moves, " << grid.implied
+      << " implied integer constraints): " << extraction.quads
       << " quads, " << extraction.vertices << " vertices, " << extraction.irregular_vertices.size()
       << " irregular, genus " << extraction.genus << (extraction.closed ? ", closed" : "")
       << (extraction.manifold ? ", manifold" : "") << ", " << grid.seconds << " s\n";
@@ -1581,6 +1727,48 @@ bool write_quads_of_seamless_map(const SurfaceMesh& tm, CornerUVMap uv, const st
   }
   output.quality = quad_quality(quads);
   return write_quad_mesh_obj(filename, quads, &message) == OK;
+}
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// the quad size `h` that `compute_integer_grid_map()` starts from for a map of `tm` as
+/// `parameterize()` writes it (UV area = surface area): `options.quad_size` if positive, else
+/// `sqrt(area / options.target_quads)`
+template <class TriangleMesh>
+double initial_quad_size(const TriangleMesh& tm, const Integer_grid_options& options)
+{
+  if(options.quad_size > 0.) return options.quad_size;
+  const auto vpm = get(CGAL::vertex_point, tm);
+  double area = 0.;
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    area += Triangle_jacobian(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))).area();
+  }
+  return std::sqrt(area / double((std::max)(std::size_t(1), options.target_quads)));
+}
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// `options` changed for a map whose quad mesh is wanted (`quad_mesh_from_seamless_map()` with
+/// `grid`), as `ssp_parameterize --quads` runs it: the boundary edges become iso-lines
+/// (`Parameterization_options::boundary_iso_lines`: a quad mesh's boundary is made of quad
+/// edges), no interior cone gets index 3 (`max_cone_index = 2`: a quad vertex of valence 1),
+/// and, unless `options.field` merges cones already, opposite cones closer than
+/// `merge_quad_sizes` times the quad size (`initial_quad_size()`) are cancelled
+/// (`Cross_field_options::cone_merge_length`): a +1/-1 pair of the smooth field closer than a
+/// grid unit is rounded to integer points whose order no injective map keeps at any grid size
+/// tried (mannequin-devil.off: 157 cones, flipped triangles down to h / 4; with the pairs
+/// within 1.5 h cancelled, a valid quad mesh at the first or second grid), for a little more
+/// distortion; 0 keeps every cone.
+template <class TriangleMesh>
+Parameterization_options parameterization_options_for_quads(const TriangleMesh& tm, const Integer_grid_options& grid,
+                                                            Parameterization_options options = Parameterization_options(),
+                                                            double merge_quad_sizes = 1.5)
+{
+  options.boundary_iso_lines = true;
+  options.max_cone_index = (std::min)(options.max_cone_index, 2);
+  if(merge_quad_sizes > 0. && !(options.field.cone_merge_distance > 0.) && !(options.field.cone_merge_length > 0.))
+    options.field.cone_merge_length = merge_quad_sizes * initial_quad_size(tm, grid);
+  return options;
 }
 
 } // namespace Shear_seamless_parameterization
