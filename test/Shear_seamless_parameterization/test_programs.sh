@@ -631,6 +631,10 @@ case_quads_merge_cones_at_the_quad_scale() {
   [ "$(json plain.json "j['runs'][-1]['merged_cone_pairs']")" = 0 ] || fail "a run without --quads merged cones"
   [ "$(json q.json "j['quads']['ok']")" = True ] && [ "$(json q0.json "j['quads']['ok']")" = True ] ||
     fail "no quad mesh: $(json q.json "j['quads']") / $(json q0.json "j['quads']")"
+  # the quantization's rounding moves and flips in the JSON and the summary line
+  [ "$(json q.json "j['quads']['rounding_moves'] >= 0 and j['quads']['flipped_faces'] == 0")" = True ] ||
+    fail "--json: no rounding_moves / flipped_faces: $(json q.json "j['quads']")"
+  grep -q "^quads .* [0-9]* rounding moves, " out.txt || fail "no rounding moves in the quads line: $(cat out.txt)"
   grep -q "cones closer than 1.5 quad sizes" <("$P" --help 2>&1) || fail "--help does not say what --quads merges"
 }
 
