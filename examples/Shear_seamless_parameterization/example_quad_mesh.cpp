@@ -35,7 +35,17 @@ int main(int argc, char** argv)
 
   // The quad size: about 1000 quads (or Integer_grid_options::quad_size, in the mesh's units).
   SSP::Integer_grid_options grid;
-  if(argc > 3) grid.target_quads = std::stoul(argv[3]);
+  if(argc > 3)
+  {
+    char* end = nullptr;
+    const long n = std::strtol(argv[3], &end, 10);
+    if(end == argv[3] || *end != '\0' || n <= 0)
+    {
+      std::cerr << "TARGET_QUADS must be a positive integer (it is " << argv[3] << ")\n";
+      return EXIT_FAILURE;
+    }
+    grid.target_quads = std::size_t(n);
+  }
 
   // What a quad mesh asks of the map, for that quad size: the boundary on iso-lines, no cone of
   // index 3 (a quad vertex of valence 1), and no +1/-1 pair of cones closer than 1.5 quad sizes

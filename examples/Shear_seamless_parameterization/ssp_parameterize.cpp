@@ -76,8 +76,8 @@ static void usage(std::ostream& out)
          "                   curvature directions, weight --curvature-weight, nearby cones merged, paper Fig. 11)\n"
          "  --curvature-weight W  weight of the curvature alignment, > 0 (default 1; needs --field curvature)\n"
          "  --merge-cones D  cancel pairs of opposite cones closer than D times the bounding box diagonal, >= 0\n"
-         "                   (default 0.05 with --field curvature, 0 = off with --field smooth; with --quads\n"
-         "                   and no --merge-cones: the pairs closer than 1.5 quad sizes)\n"
+         "                   (default 0.05 with --field curvature, 0 = off with --field smooth; with --quads,\n"
+         "                   --field smooth and no --merge-cones: the pairs closer than 1.5 quad sizes)\n"
          "  --input-uv       reduce the shear of the map given by the input OBJ's texture coordinates (vt per face\n"
          "                   corner; vertices duplicated along the seams are welded): its seams, cones and frames\n"
          "                   (the rotations of its Jacobians) are kept, it is the start, the energy is frame\n"
@@ -93,7 +93,7 @@ static void usage(std::ostream& out)
          "  --quads F        quantize the map to an integer-grid map and write its quad mesh (OBJ);\n"
          "                   the boundary edges are then iso-lines of the map too, and no cone has\n"
          "                   index 3 (a quad vertex of valence 1; moved to a neighbour), and opposite\n"
-         "                   cones closer than 1.5 quad sizes are cancelled (see --merge-cones)\n"
+         "                   cones closer than 1.5 quad sizes are cancelled (smooth field; see --merge-cones)\n"
          "  --quad-size H    the quads' edge length, in the mesh's units (default: from --quads-target)\n"
          "  --quads-target N about N quads (default 1000)\n"
          "  --quads-png F    a picture of the quad mesh (PNG): its edges on the surface, each quad in\n"
@@ -513,7 +513,7 @@ struct Program
     else
       std::cout << "field       " << r.field.cones << " cones, " << r.field.constrained_faces << " faces aligned to features/boundary"
                 << (field == "curvature" ? ", curvature-aligned (weight " + SSP::internal::format("%g", curvature_weight) + ")" : std::string())
-                << (merge_cones > 0. ? ", " + std::to_string(r.field.merged_cone_pairs) + " nearby cone pairs merged" : std::string())
+                << (merge_cones > 0. || r.field.merged_cone_pairs > 0 ? ", " + std::to_string(r.field.merged_cone_pairs) + " nearby cone pairs merged" : std::string())
                 << "\n";
     std::cout << "cut         " << r.cut.seam_edges << " seam edges, " << r.seam_wedges << " UV vertices\n";
     if(r.iso_lines.feature_edges > 0)

@@ -768,8 +768,12 @@ struct Cone_merge_report
 /// the path; away from it the field, and its curvature alignment, stay as they were), with the
 /// faces that have a boundary edge or an edge of `constrained_edge` fixed (boundary and feature
 /// alignment are kept exactly). The angles are then brought back
-/// into `[-pi/4, pi/4]` with the matchings changed accordingly; `compute_cone_indices()` on
-/// the result gives `cone_index` back (checked).
+/// into `[-pi/4, pi/4]` with the matchings changed accordingly. Checked: the real index of
+/// every vertex (from the angle residuals, as `compute_cone_indices()` computes it) changes by
+/// the quarter turns moved to it. (Not that it equals `cone_index`: at a vertex whose angle
+/// defect is near 2 pi the real index of the input can differ from the one
+/// `compute_matchings_and_cones()` gives by a full turn, horse.ply's vertex 14451; such a
+/// difference is carried over as it is.)
 /// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
 /// \tparam FaceAngleMap a `ReadWritePropertyMap` from faces to `double`
 /// \tparam EdgeMatchingMap a `ReadWritePropertyMap` from edges to `int` (0..3)

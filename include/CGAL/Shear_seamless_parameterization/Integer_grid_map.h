@@ -620,13 +620,14 @@ public:
       Measure best = current;
       Eigen::Index best_c = -1;
       double best_step = 0.;
+      // (a column is N + 2n doubles: at most 32 kept, and never cleared while a move is chosen)
+      if(cache.size() + k > 32) cache.clear();
       for(std::size_t i = 0; i < k; ++i)
       {
         const Eigen::Index c = order[i];
         auto it = cache.find(c);
         if(it == cache.end())
         {
-          if(cache.size() >= 64) cache.clear();
           Eigen::VectorXd e = Eigen::VectorXd::Zero(gb.size());
           e[c] = 1.;
           Eigen::VectorXd dz = solver.solve(Eigen::VectorXd(FFt * P.solve(e)));
@@ -1408,8 +1409,16 @@ public:
           // integers that no injective map has (cones rounded out of order): moves of single
           // integers by +-1 first, then the stiffening (improve_rounding())
           searched = true;
+          // not the equalities (fixed to 0), nor an unknown with a fractional coefficient in a
+          // constraint row (a cone no substitution made integral): that row is integral for
+          // its present values only, and a move would break it
+          std::vector<char> fractional(N, 0);
+          for(std::size_t i = 0; i < nr; ++i)
+            for(const auto& e : cur[i])
+              if(!integral(e.second)) fractional[e.first] = 1;
           std::vector<char> movable(fixed.size());
-          for(std::size_t c = 0; c < fixed.size(); ++c) movable[c] = !equality_column[columns[fixed[c]]];
+          for(std::size_t c = 0; c < fixed.size(); ++c)
+            movable[c] = !equality_column[columns[fixed[c]]] && !fractional[columns[fixed[c]]];
           r.rounding_moves = improve_rounding(A, solver, *base_block, FF, FFt, b, movable, xs, z);
           if(r.rounding_moves > 0)
           {
@@ -1587,7 +1596,9 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
 /// unknowns' values and conditioned on each rounding, a rank-1 update), after mixed-integer
 /// quadrangulation \cgalCite{bommes2009mixed}. A global translation is free. Two cones on
 /// nearby vertices (at most two edges apart) rounded to one grid point are separated (the
-/// later one rounded to its other neighbour); a map that flips triangles is stiffened (the
+/// later one rounded to its other neighbour); where the rounded map flips triangles, single
+/// integers are moved by +-1 while that lowers the flips (`Integer_grid_options::max_rounding_moves`);
+/// a map that still flips triangles is stiffened (the
 /// flipped faces' weight raised, `Integer_grid_options::max_stiffening_rounds`) and, if it still
 /// flips, optionally carried from the input to the integers by a homotopy that flips nothing
 /// (`Integer_grid_options::max_homotopy_steps`, off by default) or else untangled with the
