@@ -786,12 +786,14 @@ struct Cone_merge_report
 /// \param constrained_edge faces with such an edge keep their angle
 /// \param distance the largest distance of a merged pair, relative to the bounding box diagonal
 /// \param report if not null, receives what was done
+/// \param length the same as an absolute length along mesh edges (in the units of the points of
+///        `tm`): pairs closer than the larger of the two are merged
 /// \return `OK`, `ERROR_INVALID_FIELD` (a non-finite angle, or cones that do not follow from the
 ///         matchings) or `ERROR_SOLVER_FAILED`
 template <class TriangleMesh, class FaceAngleMap, class EdgeMatchingMap, class VertexIndexMap, class EdgeIsConstrainedMap>
 Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, EdgeMatchingMap matching,
                               VertexIndexMap cone_index, EdgeIsConstrainedMap constrained_edge, double distance,
-                              Cone_merge_report* report = nullptr)
+                              Cone_merge_report* report = nullptr, double length = 0.)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   const auto t0 = std::chrono::steady_clock::now();
@@ -849,7 +851,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
   for(auto v : idx.vertex_list) has_border = has_border || static_cast<bool>(is_border(v, tm));
   const long chi = long(nv) - long(idx.edge_list.size()) + long(nf);
   const bool closed_torus = !has_border && chi == 0;
-  const double radius = distance * diagonal;
+  const double radius = (std::max)(distance * diagonal, length);
   if(!(radius > 0.) || r.cones_before < 2) return finish(OK);
   auto interior = [&](std::size_t vi) { return !is_border(idx.vertex_list[vi], tm); };
 

@@ -517,29 +517,14 @@ private:
         }
       }
       std::string merged;
-      // the merge distance, relative to the bounding box diagonal (merge_nearby_cones(), on the
-      // normalized points)
-      double merge_distance = options.field.cone_merge_distance;
-      if(options.field.cone_merge_length > 0.)
-      {
-        const auto vpm = get(CGAL::vertex_point, tm);
-        double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-        for(auto v : vertices(tm))
-        {
-          const auto p = get(vpm, v);
-          const double c[3] = {double(p.x()), double(p.y()), double(p.z())};
-          for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], c[k]); hi[k] = (std::max)(hi[k], c[k]); }
-        }
-        const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
-        // (the points are normalized here: the length in the input's units divided by the scale)
-        if(diagonal > 0. && r.normalization_scale > 0.)
-          merge_distance = (std::max)(merge_distance, options.field.cone_merge_length / r.normalization_scale / diagonal);
-      }
-      if(!given_matchings && !given_cones && merge_distance > 0.)
+      // merge_nearby_cones() runs on the normalized points: the length in the input's units
+      // divided by the scale
+      const double merge_length = r.normalization_scale > 0. ? options.field.cone_merge_length / r.normalization_scale : 0.;
+      if(!given_matchings && !given_cones && (options.field.cone_merge_distance > 0. || merge_length > 0.))
       {
         Cone_merge_report mr;
-        code = merge_nearby_cones(tm, w.angles, w.matchings, w.cones, w.features, merge_distance, &mr);
+        code = merge_nearby_cones(tm, w.angles, w.matchings, w.cones, w.features, options.field.cone_merge_distance, &mr,
+                                  merge_length);
         if(code != OK) { phase.end("failed"); return fail(code, "the merge of nearby cones failed"); }
         r.field.cones = mr.cones_after;
         r.field.merged_cone_pairs = mr.merged_pairs;
