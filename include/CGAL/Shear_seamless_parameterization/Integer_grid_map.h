@@ -63,16 +63,16 @@ struct Integer_grid_options
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
   /// quantization is redone with `h` times `refinement_factor`, at most this many times
   int max_refinements = 5;
+  /// the factor of `h` for each refinement
+  double refinement_factor = 0.75;
   /// when the rounded map flips triangles, at most this many *rounding moves* before the
   /// stiffening: one fixed integer changed by +-1 at a time (the set of fixed unknowns kept),
   /// among the `rounding_candidates` the gradient of a penalty on thin and flipped faces names,
   /// taken when it lowers the number of non-positive faces (or keeps it and lowers the
   /// penalty); 0: the greedy rounding's integers as they are
   int max_rounding_moves = 100;
-  /// the integers tried per rounding move (see `max_rounding_moves`)
+  /// the integers tried per rounding move (see `max_rounding_moves`; at least 1)
   int rounding_candidates = 8;
-  /// the factor of `h` for each refinement
-  double refinement_factor = 0.75;
   /// when the map with the integers fixed flips triangles, the flipped faces' weight in the
   /// Dirichlet energy is multiplied by `stiffening_factor` and the map solved again, at most
   /// this many times, before a refinement (the round with the fewest flipped faces is kept)
