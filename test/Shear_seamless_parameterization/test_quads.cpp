@@ -1055,8 +1055,8 @@ TEST(QuadPipeline, RoundingMovesLowerTheFlipsOfTheGreedyIntegers)
 }
 
 // parameterization_options_for_quads() and Cross_field_options::cone_merge_length on CGAL's
-// mannequin-devil.off: its smooth field has 157 cones, many in +1/-1 pairs a fraction of a
-// grid unit apart at 1000 quads, which the rounding puts on integer points in an order no
+// mannequin-devil.off: its smooth field has 156 cones (157 with the ear corners of --quads),
+// many in +1/-1 pairs a fraction of a grid unit apart at 1000 quads, which the rounding puts on integer points in an order no
 // injective map keeps (refused down to h / 4). The options for quads cancel the pairs within
 // 1.5 quad sizes (as cone_merge_distance would at the same length relative to the diagonal),
 // and the quad mesh comes out, with valence 4 - index at the remaining interior cones.

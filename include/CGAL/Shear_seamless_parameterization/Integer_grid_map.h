@@ -571,21 +571,17 @@ public:
     std::vector<double> tau(corners.size());
     for(std::size_t f = 0; f < corners.size(); ++f) tau[f] = 0.1 * (std::max)(0., twice_area(xs, corners[f]));
     struct Measure { std::size_t count = 0; double penalty = 0.; };
-    typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+    std::vector<C> snapped(space.wedge_count());
     auto measure = [&](const Eigen::VectorXd& v) {
-      double extent = 1.;
-      for(Eigen::Index i = 0; i < v.size(); ++i) extent = (std::max)(extent, std::abs(v[i]));
-      auto snap = [&](double t) { const double rt = std::round(t); return std::abs(t - rt) <= 1e-9 * extent ? rt : t; };
       Measure ms;
       for(std::size_t f = 0; f < corners.size(); ++f)
       {
         const double o = twice_area(v, corners[f]);
         if(o < tau[f]) ms.penalty += tau[f] - o;
-        Epick::Point_2 p[3];
-        for(int k = 0; k < 3; ++k)
-          p[k] = Epick::Point_2(snap(v[Eigen::Index(2 * corners[f][k])]), snap(v[Eigen::Index(2 * corners[f][k] + 1)]));
-        ms.count += CGAL::orientation(p[0], p[1], p[2]) != CGAL::LEFT_TURN;
       }
+      // the count as the checks after the moves see it (snapped, exact orientation)
+      for(std::size_t w = 0; w < snapped.size(); ++w) snapped[w] = C(v[Eigen::Index(2 * w)], v[Eigen::Index(2 * w + 1)]);
+      ms.count = snap_and_find_flipped(snapped).size();
       return ms;
     };
     auto better = [](const Measure& a, const Measure& c) {
