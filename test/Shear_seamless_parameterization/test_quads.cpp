@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <complex>
 #include <iostream>
 #include <cmath>
 #include <cstdio>
@@ -918,6 +919,10 @@ TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
   auto run = [&](int steps, int iterations) {
     SSP::Integer_grid_options go;
     go.quad_size = 0.0336;
+    // the nearest integers: the consistent rounding keeps two ring neighbours of one vertex
+    // apart here (a cone rounded to the next integer), and the homotopy does not reach those
+    // integers at any h tried (0.031 to 0.07: it stalls with 2 to 46 flipped faces)
+    go.consistent_rounding = false;
     go.max_refinements = 0;
     go.max_untangling_rounds = 0;
     go.max_rounding_moves = 0;  // the greedy integers (the moves change them: their own test)
@@ -1143,3 +1148,83 @@ TEST(QuadPipeline, OptionsForQuadsMergeConesAtTheQuadScale)
 }
 
 } // namespace
+
+// Consistent rounding in the one-ring of an ordinary vertex, on CGAL's armadillo.off with the
+// options for 1000 quads (99 cones): the greedy rounding put two cones two edges apart on one
+// grid point, and a cone on the point of the wedge the space pins (the global translation, an
+// integer unknown), seen across a seam of a half turn; no injective map has such integers
+// (the untangling stopped at 2 flipped faces at every grid size, and the map was refused).
+// Now two pinned corners in the ring of a vertex that is no cone are kept apart, as those of a
+// face are: at the finest grid the map comes out, and its rounded integers alone (no
+// stiffening, untangling or re-optimization) put no two ring neighbours of an ordinary
+// vertex on one grid point.
+TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
+{
+  Mesh m;
+  read_demo("armadillo.off", m);
+  SSP::Integer_grid_options go;  // 1000 quads
+  const SSP::Parameterization_options options = SSP::parameterization_options_for_quads(m, go);
+  UV_map uv = corner_uv(m);
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  Mesh quads;
+  SSP::Quad_extraction_report q;
+  const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &q);
+  std::cout << "armadillo: " << pr.field.cones << " cones, h " << g.quad_size << " after " << g.attempts << " quantizations, "
+            << q.quads << " quads, genus " << q.genus << std::endl;
+  ASSERT_TRUE(g.ok) << g.message;
+  EXPECT_TRUE(q.manifold);
+  EXPECT_TRUE(q.closed);
+  EXPECT_EQ(q.genus, 0);
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
+  std::size_t interior_cones = 0;
+  for(vertex_descriptor v : m.vertices()) interior_cones += cone[v] != 0;
+  EXPECT_EQ(q.irregular_vertices.size(), interior_cones);
+
+  // the rounded integers at that grid size, nothing after the rounding (the quantizer itself:
+  // compute_integer_grid_map() writes no map that flips)
+  SSP::Seamless_space<Mesh> space;
+  ASSERT_EQ(space_of_run(m, space), SSP::OK);
+  SSP::Integer_grid_options rounded = go;
+  rounded.max_stiffening_rounds = 0;
+  SSP::internal::Integer_grid_quantizer<Mesh, UV_map> quantizer(m, space, uv, rounded);
+  std::string message;
+  ASSERT_TRUE(quantizer.read_input(message)) << message;
+  const SSP::Integer_grid_report r = quantizer.run(g.quad_size);
+  EXPECT_EQ(r.unsatisfiable, 0u);
+  UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
+  for(halfedge_descriptor hh : m.halfedges())
+    if(!m.is_border(hh))
+    {
+      const std::complex<double> c = quantizer.x[space.wedge(hh)];
+      grid[hh] = Point_2(c.real(), c.imag());
+    }
+  auto on_grid = [](const Point_2& p) {
+    return std::abs(p.x() - std::round(p.x())) < 1e-9 && std::abs(p.y() - std::round(p.y())) < 1e-9;
+  };
+  std::size_t checked = 0, coincident = 0;
+  for(vertex_descriptor v : m.vertices())
+  {
+    if(m.is_border(v) || cone[v] != 0) continue;
+    std::vector<halfedge_descriptor> around;
+    for(halfedge_descriptor hh : CGAL::halfedges_around_target(m.halfedge(v), m)) around.push_back(hh);
+    bool one_chart = true;
+    for(halfedge_descriptor hh : around) one_chart = one_chart && grid[hh] == grid[around.front()];
+    if(!one_chart) continue;
+    const std::size_t d = around.size();
+    for(std::size_t i = 0; i < d; ++i)
+      for(std::size_t j = i + 2; j < d; ++j)
+      {
+        if(i == 0 && j == d - 1) continue;
+        const Point_2 a = grid[m.next(around[i])], b = grid[m.next(around[j])];
+        if(!on_grid(a) || !on_grid(b)) continue;
+        ++checked;
+        coincident += a == b;
+      }
+  }
+  m.remove_property_map(grid);
+  std::cout << "armadillo at h " << g.quad_size << ", the rounded integers: " << r.flipped_faces << " flipped faces, "
+            << checked << " pairs of ring neighbours on grid points, " << coincident << " on one point" << std::endl;
+  EXPECT_GT(checked, 10u);
+  EXPECT_EQ(coincident, 0u);
+}

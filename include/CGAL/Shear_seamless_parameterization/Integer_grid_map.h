@@ -58,7 +58,10 @@ struct Integer_grid_options
   /// get: the nearest, or its other neighbour for a separated cone) when that one makes
   /// a face degenerate or clockwise by the integers alone (two corners on one grid point,
   /// three corners on one iso-line, or a triangle of cones turned over: no injective map has
-  /// such integers)
+  /// such integers), or puts two integer-pinned neighbours of a vertex that is no cone on one
+  /// grid point (across a seam through that vertex too), the wedge the seamless space pins
+  /// (at the global translation) counting as pinned; the rounding moves (`max_rounding_moves`)
+  /// then take no move that such a check refuses
   bool consistent_rounding = true;
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
   /// quantization is redone with `h` times `refinement_factor`, at most this many times
@@ -549,11 +552,11 @@ public:
   // solve) names the candidates, the `rounding_candidates` largest; each is tried at +-1 and
   // the move that lowers the number of non-positive faces (exactly, after the snapping of the
   // extraction), or keeps it and lowers the penalty, is taken. Returns the moves taken.
-  template <typename Solver_, typename Dense_solver>
+  template <typename Solver_, typename Dense_solver, typename Admissible, typename Moved>
   int improve_rounding(const Eigen::SparseMatrix<double>& A, const Solver_& solver, const Dense_solver& P,
                        const Eigen::SparseMatrix<double>& FF, const Eigen::SparseMatrix<double>& FFt,
                        std::vector<double>& b, const std::vector<char>& movable, const Eigen::VectorXd& xs,
-                       Eigen::VectorXd& z) const
+                       Eigen::VectorXd& z, Admissible admissible, Moved moved) const
   {
     const int max_moves = options.max_rounding_moves, candidates = (std::max)(1, options.rounding_candidates);
     if(max_moves <= 0 || b.empty()) return 0;
@@ -632,6 +635,7 @@ public:
         }
         for(double step : {-1., 1.})
         {
+          if(!admissible(std::size_t(c), step)) continue;
           const Measure ms = measure(xz + step * it->second.second);
           if(better(ms, best)) { best = ms; best_c = c; best_step = step; }
         }
@@ -639,6 +643,7 @@ public:
       if(best_c < 0) break;
       const auto& col = cache.at(best_c);
       b[std::size_t(best_c)] += best_step;
+      moved(std::size_t(best_c), best_step);
       z += best_step * col.first;
       xz += best_step * col.second;
       current = best;
@@ -1021,8 +1026,43 @@ public:
     // one iso-line, or all six coordinates with a non-positive orientation - the next integers
     // (in order of distance, at most 2 away) are tried first (consistent_rounding).
     struct Pinned_face { std::size_t face; long row[3][2]; };
+    const std::size_t no_face = std::size_t(-1);  // Pinned_face::face of a pair (below)
     std::vector<Pinned_face> pinned;
     std::vector<std::vector<std::size_t>> column_pinned(N);  // the pinned faces a column occurs in
+    long s_pseudo_row[2] = {-1, -1};  // rows of cur (beyond the constraints) for the pinned wedge's u and v
+    // the constraint rows of a corner's u and v (-1: not a constraint row)
+    auto corner_rows = [&](halfedge_descriptor hh, long out[2]) {
+      Row re, im;
+      add_wedge(re, im, space.wedge(hh), C(1, 0));
+      for(int c = 0; c < 2; ++c)
+      {
+        const auto it = unique.find(row_key(c == 0 ? re : im));
+        out[c] = it == unique.end() ? -1 : long(it->second);
+        // the wedge the space pins (its position is the global translation s alone): when s
+        // is an integer unknown (a seam with a rotation has it), the rounding puts that
+        // vertex on a grid point too, a corner as pinned as a cone's (armadillo.off: a cone
+        // next to it was rounded onto the same point at every grid size)
+        if(out[c] < 0 && space.terms(space.wedge(hh)).empty() && column_phase[2 * m + std::size_t(c)] < 3)
+        {
+          if(s_pseudo_row[c] < 0)
+          {
+            s_pseudo_row[c] = long(cur.size());
+            cur.push_back(Sparse_row{{2 * m + std::size_t(c), 1.}});
+          }
+          out[c] = s_pseudo_row[c];
+        }
+      }
+    };
+    auto add_pinned = [&](const Pinned_face& pf) {
+      std::set<std::size_t> cols;
+      for(int kk = 0; kk < 3; ++kk)
+        for(int c = 0; c < 2; ++c)
+          if(pf.row[kk][c] >= 0)
+            for(const auto& e : cur[std::size_t(pf.row[kk][c])]) cols.insert(e.first);
+      // (the global translation too: its rounding and a rounding move of it are checked)
+      for(std::size_t col : cols) column_pinned[col].push_back(pinned.size());
+      pinned.push_back(pf);
+    };
     if(options.consistent_rounding)
     {
       std::size_t fi = 0;
@@ -1034,26 +1074,100 @@ public:
         int coordinate_count[2] = {0, 0};
         for(auto hh : CGAL::halfedges_around_face(halfedge(f, tm), tm))
         {
-          Row re, im;
-          add_wedge(re, im, space.wedge(hh), C(1, 0));
-          for(int c = 0; c < 2; ++c)
-          {
-            const auto it = unique.find(row_key(c == 0 ? re : im));
-            pf.row[k][c] = it == unique.end() ? -1 : long(it->second);
-            coordinate_count[c] += pf.row[k][c] >= 0;
-          }
+          corner_rows(hh, pf.row[k]);
+          for(int c = 0; c < 2; ++c) coordinate_count[c] += pf.row[k][c] >= 0;
           full += pf.row[k][0] >= 0 && pf.row[k][1] >= 0;
           ++k;
         }
         if(full < 2 && coordinate_count[0] < 3 && coordinate_count[1] < 3) continue;
-        std::set<std::size_t> cols;
-        for(int kk = 0; kk < 3; ++kk)
-          for(int c = 0; c < 2; ++c)
-            if(pf.row[kk][c] >= 0)
-              for(const auto& e : cur[std::size_t(pf.row[kk][c])]) cols.insert(e.first);
-        for(std::size_t col : cols)
-          if(col / 2 != m) column_pinned[col].push_back(pinned.size());
-        pinned.push_back(pf);
+        add_pinned(pf);
+      }
+      // Two pinned corners in the one-ring of an interior vertex that is no cone: on one grid
+      // point they would be two ring vertices in one direction from it, which no injective star
+      // has (armadillo.off: two cones two edges apart rounded to one point). A pair is a pinned
+      // "face" with a third corner unknown. Where a seam passes the vertex (two wedges), a
+      // corner of the other side is first carried over it: a point x there is R^k x + t on this
+      // side, t the seam's translation, a constraint row; the pair then compares
+      // x_a - R^k x_b - t (pseudo rows) with 0 (armadillo.off: a cone and the pinned wedge on
+      // one point across a seam of a half turn).
+      std::map<std::pair<std::size_t, std::size_t>, std::pair<int, std::array<long, 2>>> seam_of;  // (side-1, side-2 wedge) -> (k, t's rows)
+      for(const auto& se : space.seam_edges())
+      {
+        Row re, im;
+        add_wedge(re, im, se.p2, C(1, 0));
+        add_wedge(re, im, se.p1, -quarter_turns(se.rotation));
+        const auto ire = unique.find(row_key(re)), iim = unique.find(row_key(im));
+        if(ire == unique.end() || iim == unique.end()) continue;
+        const std::array<long, 2> t{long(ire->second), long(iim->second)};
+        seam_of[{se.p1, se.p2}] = {se.rotation, t};
+        seam_of[{se.q1, se.q2}] = {se.rotation, t};
+      }
+      const Sparse_row zero_row;
+      const long zero_index = long(cur.size());
+      cur.push_back(zero_row);  // the value 0 (no unknown)
+      for(auto v : vertices(tm))
+      {
+        if(is_border(v, tm)) continue;
+        const auto ii = input_index.find(v);
+        if(ii == input_index.end() || ii->second != 0) continue;
+        std::vector<std::size_t> wedges;
+        for(auto hh : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+          if(std::find(wedges.begin(), wedges.end(), space.wedge(hh)) == wedges.end()) wedges.push_back(space.wedge(hh));
+        if(wedges.size() > 2) continue;
+        int k = 0;
+        std::array<long, 2> t_row{-1, -1};
+        std::size_t side2 = wedges[0];
+        if(wedges.size() == 2)
+        {
+          auto it = seam_of.find({wedges[0], wedges[1]});
+          if(it == seam_of.end()) { it = seam_of.find({wedges[1], wedges[0]}); std::swap(wedges[0], wedges[1]); }
+          if(it == seam_of.end()) continue;
+          side2 = wedges[1];
+          k = it->second.first;
+          t_row = it->second.second;
+        }
+        struct Ring_corner { long row[2]; std::size_t side; };
+        std::vector<Ring_corner> ring;  // the ring's corners, in order (row -1: not pinned)
+        for(auto hh : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+        {
+          Ring_corner rc;
+          corner_rows(next(hh, tm), rc.row);  // the ring vertex after hh's source, in hh's face
+          rc.side = space.wedge(hh);
+          if(rc.row[0] < 0 || rc.row[1] < 0) rc.row[0] = rc.row[1] = -1;
+          ring.push_back(rc);
+        }
+        const std::size_t d = ring.size();
+        for(std::size_t i = 0; i < d; ++i)
+          for(std::size_t j = i + 2; j < d; ++j)
+          {
+            if(ring[i].row[0] < 0 || ring[j].row[0] < 0 || (i == 0 && j == d - 1)) continue;  // (neighbours share a face)
+            Pinned_face pf;
+            pf.face = no_face;
+            for(int c = 0; c < 2; ++c) pf.row[2][c] = -1;
+            if(ring[i].side == ring[j].side)
+              for(int c = 0; c < 2; ++c) { pf.row[0][c] = ring[i].row[c]; pf.row[1][c] = ring[j].row[c]; }
+            else
+            {
+              // a on side 2, b on side 1: x_a - R^k x_b - t, in u and v
+              const Ring_corner& a = ring[i].side == side2 ? ring[i] : ring[j];
+              const Ring_corner& bc = ring[i].side == side2 ? ring[j] : ring[i];
+              const C rot = quarter_turns(k);
+              Sparse_row fre = cur[std::size_t(a.row[0])], fim = cur[std::size_t(a.row[1])];
+              // R^k (bu + i bv) = (rr bu - ri bv) + i (ri bu + rr bv)
+              for(const auto& e : cur[std::size_t(bc.row[0])]) { fre[e.first] -= rot.real() * e.second; fim[e.first] -= rot.imag() * e.second; }
+              for(const auto& e : cur[std::size_t(bc.row[1])]) { fre[e.first] += rot.imag() * e.second; fim[e.first] -= rot.real() * e.second; }
+              for(const auto& e : cur[std::size_t(t_row[0])]) fre[e.first] -= e.second;
+              for(const auto& e : cur[std::size_t(t_row[1])]) fim[e.first] -= e.second;
+              for(Sparse_row* fr : {&fre, &fim})
+                for(auto it = fr->begin(); it != fr->end();) it = std::abs(it->second) <= 1e-12 ? fr->erase(it) : std::next(it);
+              pf.row[0][0] = long(cur.size());
+              cur.push_back(fre);
+              pf.row[0][1] = long(cur.size());
+              cur.push_back(fim);
+              pf.row[1][0] = pf.row[1][1] = zero_index;
+            }
+            add_pinned(pf);
+          }
       }
     }
     std::vector<double> column_value(N, std::numeric_limits<double>::quiet_NaN());
@@ -1086,6 +1200,9 @@ public:
       // the values are integers (integer combinations of integers, to round-off)
       auto known = [&](int k) { return !std::isnan(val[k][0]) && !std::isnan(val[k][1]); };
       auto same = [](double p, double q) { return std::abs(p - q) < 0.5; };
+      // (a pair of ring neighbours, Pinned_face::face == no_face, has no third corner: only the
+      // first test applies. Their order on a common iso-line is not tested: the vertex between
+      // them may cross the line)
       for(int a = 0; a < 3; ++a)
         for(int b = a + 1; b < 3; ++b)
           if(known(a) && known(b) && same(val[a][0], val[b][0]) && same(val[a][1], val[b][1])) return true;
@@ -1415,7 +1532,21 @@ public:
           std::vector<char> movable(fixed.size());
           for(std::size_t c = 0; c < fixed.size(); ++c)
             movable[c] = !equality_column[columns[fixed[c]]] && !fractional[columns[fixed[c]]];
-          r.rounding_moves = improve_rounding(A, solver, *base_block, FF, FFt, b, movable, xs, z);
+          // a move that makes a face pinned by the integers degenerate or clockwise (two fixed
+          // corners on one grid point, say) is not taken, though it may lower the count: no map
+          // with those integers is injective (armadillo.off: a cone moved onto the pinned wedge's
+          // point took 11 flipped faces to 8, and the untangling then could not finish)
+          auto admissible = [&](std::size_t c, double step) {
+            const std::size_t col = columns[fixed[c]];
+            const double old = column_value[col];
+            column_value[col] = old + step;
+            bool ok = true;
+            for(std::size_t pi : column_pinned[col]) ok = ok && !pinned_face_invalid(pinned[pi]);
+            column_value[col] = old;
+            return ok;
+          };
+          auto moved = [&](std::size_t c, double step) { column_value[columns[fixed[c]]] += step; };
+          r.rounding_moves = improve_rounding(A, solver, *base_block, FF, FFt, b, movable, xs, z, admissible, moved);
           if(r.rounding_moves > 0)
           {
             z = solve_with_integers(solver, zstar);
