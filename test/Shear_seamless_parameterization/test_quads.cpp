@@ -1181,8 +1181,8 @@ TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
   for(vertex_descriptor v : m.vertices()) interior_cones += cone[v] != 0;
   EXPECT_EQ(q.irregular_vertices.size(), interior_cones);
 
-  // the rounded integers at that grid size, nothing after the rounding (the quantizer itself:
-  // compute_integer_grid_map() writes no map that flips)
+  // the rounded integers at that grid size and their rounding moves, no stiffening, untangling
+  // or re-optimization (the quantizer itself: compute_integer_grid_map() writes no map that flips)
   SSP::Seamless_space<Mesh> space;
   ASSERT_EQ(space_of_run(m, space), SSP::OK);
   SSP::Integer_grid_options rounded = go;
@@ -1192,39 +1192,67 @@ TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
   ASSERT_TRUE(quantizer.read_input(message)) << message;
   const SSP::Integer_grid_report r = quantizer.run(g.quad_size);
   EXPECT_EQ(r.unsatisfiable, 0u);
-  UV_map grid = m.add_property_map<halfedge_descriptor, Point_2>("h:grid_test", Point_2(0, 0)).first;
-  for(halfedge_descriptor hh : m.halfedges())
-    if(!m.is_border(hh))
-    {
-      const std::complex<double> c = quantizer.x[space.wedge(hh)];
-      grid[hh] = Point_2(c.real(), c.imag());
-    }
-  auto on_grid = [](const Point_2& p) {
-    return std::abs(p.x() - std::round(p.x())) < 1e-9 && std::abs(p.y() - std::round(p.y())) < 1e-9;
-  };
-  std::size_t checked = 0, coincident = 0;
+  EXPECT_GT(r.flipped_faces, 0u);  // what the untangling then removes
+  typedef std::complex<double> C;
+  const std::vector<C>& x = quantizer.x;
+  auto on_grid = [](C p) { return std::abs(p.real() - std::round(p.real())) < 1e-9 && std::abs(p.imag() - std::round(p.imag())) < 1e-9; };
+  auto quarter_turns = [](int k) { const C t[4] = {C(1, 0), C(0, 1), C(-1, 0), C(0, -1)}; return t[((k % 4) + 4) % 4]; };
+  // a seam through an ordinary vertex: the rotation taking its side-1 wedge to its side-2 wedge
+  std::map<std::pair<std::size_t, std::size_t>, int> seam_rotation;
+  for(const auto& se : space.seam_edges())
+  {
+    seam_rotation[{se.p1, se.p2}] = se.rotation;
+    seam_rotation[{se.q1, se.q2}] = se.rotation;
+  }
+  std::size_t checked = 0, across = 0, coincident = 0;
   for(vertex_descriptor v : m.vertices())
   {
     if(m.is_border(v) || cone[v] != 0) continue;
     std::vector<halfedge_descriptor> around;
-    for(halfedge_descriptor hh : CGAL::halfedges_around_target(m.halfedge(v), m)) around.push_back(hh);
-    bool one_chart = true;
-    for(halfedge_descriptor hh : around) one_chart = one_chart && grid[hh] == grid[around.front()];
-    if(!one_chart) continue;
-    const std::size_t d = around.size();
+    std::vector<std::size_t> wedges;
+    for(halfedge_descriptor hh : CGAL::halfedges_around_target(m.halfedge(v), m))
+    {
+      around.push_back(hh);
+      if(std::find(wedges.begin(), wedges.end(), space.wedge(hh)) == wedges.end()) wedges.push_back(space.wedge(hh));
+    }
+    if(wedges.size() > 2) continue;
+    // every ring corner in the chart of the side-2 wedge: x -> R^k x + t from side 1, with
+    // t = x(w2) - R^k x(w1) at the vertex itself
+    std::size_t side2 = wedges[0];
+    C rot(1, 0), t(0, 0);
+    if(wedges.size() == 2)
+    {
+      auto it = seam_rotation.find({wedges[0], wedges[1]});
+      if(it == seam_rotation.end()) { it = seam_rotation.find({wedges[1], wedges[0]}); std::swap(wedges[0], wedges[1]); }
+      ASSERT_TRUE(it != seam_rotation.end()) << "vertex " << std::size_t(v) << ": two wedges, no seam edge between them";
+      side2 = wedges[1];
+      rot = quarter_turns(it->second);
+      t = x[wedges[1]] - rot * x[wedges[0]];
+    }
+    std::vector<C> ring;
+    std::vector<char> carried;
+    for(halfedge_descriptor hh : around)
+    {
+      const C p = x[space.wedge(m.next(hh))];
+      const bool other = space.wedge(hh) != side2;
+      ring.push_back(other ? rot * p + t : p);
+      carried.push_back(other);
+    }
+    const std::size_t d = ring.size();
     for(std::size_t i = 0; i < d; ++i)
       for(std::size_t j = i + 2; j < d; ++j)
       {
         if(i == 0 && j == d - 1) continue;
-        const Point_2 a = grid[m.next(around[i])], b = grid[m.next(around[j])];
-        if(!on_grid(a) || !on_grid(b)) continue;
+        if(!on_grid(ring[i]) || !on_grid(ring[j])) continue;
         ++checked;
-        coincident += a == b;
+        across += carried[i] != carried[j];
+        coincident += std::abs(ring[i] - ring[j]) < 1e-9;
       }
   }
-  m.remove_property_map(grid);
   std::cout << "armadillo at h " << g.quad_size << ", the rounded integers: " << r.flipped_faces << " flipped faces, "
-            << checked << " pairs of ring neighbours on grid points, " << coincident << " on one point" << std::endl;
+            << checked << " pairs of ring neighbours on grid points (" << across << " across a seam), " << coincident
+            << " on one point" << std::endl;
   EXPECT_GT(checked, 10u);
+  EXPECT_GT(across, 0u);
   EXPECT_EQ(coincident, 0u);
 }

@@ -1107,9 +1107,8 @@ public:
       cur.push_back(zero_row);  // the value 0 (no unknown)
       for(auto v : vertices(tm))
       {
-        if(is_border(v, tm)) continue;
-        const auto ii = input_index.find(v);
-        if(ii == input_index.end() || ii->second != 0) continue;
+        const auto ii = input_index.find(v);  // (first: an isolated vertex has none)
+        if(ii == input_index.end() || ii->second != 0 || is_border(v, tm)) continue;
         std::vector<std::size_t> wedges;
         for(auto hh : CGAL::halfedges_around_target(halfedge(v, tm), tm))
           if(std::find(wedges.begin(), wedges.end(), space.wedge(hh)) == wedges.end()) wedges.push_back(space.wedge(hh));
