@@ -673,7 +673,8 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
 // `--quads`, an open quad mesh comes out at 3000 quads targeted: every grid size flips a few
 // triangles near its 115 cones (the rounding's problem of note 36) and the untangling with the
 // integers fixed then succeeds at the finest, h = 0.75^5 of the first (53k quads); it covers
-// the surface once (the quads' area is the input's); at 1000 quads targeted it does not
+// the surface once (the quads' area is the input's); at 1000 quads targeted not before the
+// 7th grid size (Integer_grid_options::max_refinements)
 TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
 {
   Mesh m;
@@ -726,6 +727,25 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
     input_area += std::sqrt(CGAL::squared_area(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))));
   }
   EXPECT_NEAR(quad_area(quads), input_area, 0.01 * input_area);
+  // at the default 1000 quads, every one of the first 6 grid sizes flips (and the untangling
+  // does not finish): refused with max_refinements 5, valid with the default 8 at a finer grid
+  SSP::Integer_grid_options six;
+  six.max_refinements = 5;
+  Mesh q6;
+  const SSP::Integer_grid_report g6 = SSP::quad_mesh_from_seamless_map(m, uv, q6, six);
+  EXPECT_FALSE(g6.ok);
+  EXPECT_EQ(g6.attempts, 6);
+  Mesh q9;
+  SSP::Quad_extraction_report qr9;
+  const SSP::Integer_grid_report g9 = SSP::quad_mesh_from_seamless_map(m, uv, q9, SSP::Integer_grid_options(), &qr9);
+  ASSERT_TRUE(g9.ok) << g9.message;
+  EXPECT_GT(g9.attempts, 6);
+  EXPECT_LE(g9.attempts, 9);
+  EXPECT_LT(g9.quad_size, g6.quad_size);
+  EXPECT_TRUE(qr9.manifold);
+  EXPECT_EQ(qr9.genus, 0);
+  std::cout << "mech-holes-shark at 1000 quads: refused after " << g6.attempts << " grids (" << g6.message << "), valid at grid "
+            << g9.attempts << ", h " << g9.quad_size << ", " << qr9.quads << " quads" << std::endl;
 }
 
 // The affine subspace of the re-optimization: {y : R y = R y0}, y = N z + offset. Every point

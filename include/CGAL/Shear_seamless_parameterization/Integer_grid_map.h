@@ -64,8 +64,11 @@ struct Integer_grid_options
   /// then take no move that such a check refuses
   bool consistent_rounding = true;
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
-  /// quantization is redone with `h` times `refinement_factor`, at most this many times
-  int max_refinements = 5;
+  /// quantization is redone with `h` times `refinement_factor`, at most this many times (8:
+  /// down to 0.1 `h`, about 56 times the quads asked for; on a mesh whose cones are too close
+  /// for the coarse grids a valid quad mesh with many quads is preferred to none: beetle.off,
+  /// boot.obj and mech-holes-shark.off at 1000 quads, valid at the 7th to 9th grid)
+  int max_refinements = 8;
   /// the factor of `h` for each refinement
   double refinement_factor = 0.75;
   /// when the rounded map flips triangles, at most this many *rounding moves* before the
@@ -1535,12 +1538,18 @@ public:
           // corners on one grid point, say) is not taken, though it may lower the count: no map
           // with those integers is injective (armadillo.off: a cone moved onto the pinned wedge's
           // point took 11 flipped faces to 8, and the untangling then could not finish)
+          // only faces the move makes invalid count: one already invalid must not freeze the
+          // moves that could repair it elsewhere
           auto admissible = [&](std::size_t c, double step) {
             const std::size_t col = columns[fixed[c]];
             const double old = column_value[col];
+            std::vector<char> was_invalid;
+            was_invalid.reserve(column_pinned[col].size());
+            for(std::size_t pi : column_pinned[col]) was_invalid.push_back(pinned_face_invalid(pinned[pi]));
             column_value[col] = old + step;
             bool ok = true;
-            for(std::size_t pi : column_pinned[col]) ok = ok && !pinned_face_invalid(pinned[pi]);
+            std::size_t k = 0;
+            for(std::size_t pi : column_pinned[col]) ok = ok && (was_invalid[k++] || !pinned_face_invalid(pinned[pi]));
             column_value[col] = old;
             return ok;
           };
