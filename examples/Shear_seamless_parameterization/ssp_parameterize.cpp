@@ -362,7 +362,9 @@ struct Program
     {
       const SSP::Quad_mesh_output& q = *quad_result;
       o << "{\"ok\": " << (q.grid.ok && q.extraction.ok() ? "true" : "false") << ", \"quad_size\": " << json_number(q.grid.quad_size)
-        << ", \"quantizations\": " << q.grid.attempts << ", \"rounding_moves\": " << q.grid.rounding_moves
+        << ", \"quantizations\": " << q.grid.attempts << ", \"smoothness_fallback\": " << (q.grid.smoothness_fallback ? "true" : "false")
+        << ", \"first_pass_quantizations\": " << q.grid.first_pass_attempts
+        << ", \"rounding_moves\": " << q.grid.rounding_moves
         << ", \"flipped_faces\": " << q.grid.flipped_faces << ", \"quads\": " << q.extraction.quads << ", \"vertices\": "
         << q.extraction.vertices << ", \"irregular_vertices\": " << q.extraction.irregular_vertices.size()
         << ", \"genus\": " << q.extraction.genus << ", \"closed\": " << (q.extraction.closed ? "true" : "false")

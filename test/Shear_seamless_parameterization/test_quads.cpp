@@ -584,6 +584,7 @@ TEST(QuadPipeline, StiffeningRoundsAndFactor)
   auto run = [&](int rounds, double factor, int untangling = 0) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
+    go.fallback_displacement_smoothness = 0.;  // (one quadratic: no redone quantization)
     go.max_stiffening_rounds = rounds;
     go.stiffening_factor = factor;
     go.max_untangling_rounds = untangling;
@@ -671,8 +672,9 @@ TEST(QuadPipeline, BoundaryIsoLinesGiveQuadsOnAnOpenMesh)
 // boundary_ear_corners, which boundary_iso_lines turns on) and the boundary edges winning the
 // conflicts, every boundary edge is axis-aligned in the map, and, with the settings of
 // `--quads`, an open quad mesh comes out at 3000 quads targeted: every grid size flips a few
-// triangles near its 115 cones (the rounding's problem of note 36) and the untangling with the
-// integers fixed then succeeds at the finest, h = 0.75^5 of the first (53k quads); it covers
+// triangles near its 115 cones (the rounding's problem of note 36) up to h = 0.75^5 of the
+// first (before session 22 the untangling with the integers fixed then succeeded there, 53k
+// quads; with 8 refinements a finer grid comes first); it covers
 // the surface once (the quads' area is the input's); at 1000 quads targeted not before the
 // 7th grid size (Integer_grid_options::max_refinements)
 TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
@@ -731,6 +733,7 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
   // does not finish): refused with max_refinements 5, valid with the default 8 at a finer grid
   SSP::Integer_grid_options six;
   six.max_refinements = 5;
+  six.fallback_displacement_smoothness = 0.;  // (one quadratic: no redone quantization)
   Mesh q6;
   const SSP::Integer_grid_report g6 = SSP::quad_mesh_from_seamless_map(m, uv, q6, six);
   EXPECT_FALSE(g6.ok);
@@ -740,7 +743,7 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
   const SSP::Integer_grid_report g9 = SSP::quad_mesh_from_seamless_map(m, uv, q9, SSP::Integer_grid_options(), &qr9);
   ASSERT_TRUE(g9.ok) << g9.message;
   EXPECT_GT(g9.attempts, 6);
-  EXPECT_LE(g9.attempts, 9);
+  EXPECT_FALSE(g9.smoothness_fallback);  // the Dirichlet quadratic at a finer grid
   EXPECT_LT(g9.quad_size, g6.quad_size);
   EXPECT_TRUE(qr9.manifold);
   EXPECT_EQ(qr9.genus, 0);
@@ -881,6 +884,7 @@ TEST(QuadPipeline, UntanglingWithIntegersFixed)
   auto run = [&](int rounds, int moves = 0) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
+    go.fallback_displacement_smoothness = 0.;  // (one quadratic: no redone quantization)
     go.max_untangling_rounds = rounds;
     go.max_homotopy_steps = 0;  // the untangling alone
     go.max_rounding_moves = moves;  // and the greedy integers
@@ -944,6 +948,7 @@ TEST(QuadPipeline, HomotopyFromTheInputToTheIntegers)
     // integers at any h tried (0.031 to 0.07: it stalls with 2 to 46 flipped faces)
     go.consistent_rounding = false;
     go.max_refinements = 0;
+    go.fallback_displacement_smoothness = 0.;  // (one quadratic: no redone quantization)
     go.max_untangling_rounds = 0;
     go.max_rounding_moves = 0;  // the greedy integers (the moves change them: their own test)
     go.max_homotopy_steps = steps;
@@ -1055,6 +1060,7 @@ TEST(QuadPipeline, RoundingMovesLowerTheFlipsOfTheGreedyIntegers)
   auto run = [&](int moves, int candidates) {
     SSP::Integer_grid_options go;
     go.max_refinements = 0;
+    go.fallback_displacement_smoothness = 0.;  // (one quadratic: no redone quantization)
     go.max_stiffening_rounds = 0;
     go.max_untangling_rounds = 0;
     go.max_rounding_moves = moves;
@@ -1077,6 +1083,124 @@ TEST(QuadPipeline, RoundingMovesLowerTheFlipsOfTheGreedyIntegers)
   EXPECT_LT(few.flipped_faces, off.flipped_faces);
   EXPECT_LT(on.flipped_faces, one.flipped_faces);  // the wider search goes further here
   for(const SSP::Integer_grid_report* g : {&off, &one, &on, &few}) EXPECT_EQ(g->quad_size, off.quad_size);
+}
+
+// Integer_grid_options::displacement_smoothness on CGAL's elephant.off (86 cones, seams of
+// every rotation): the Laplacian of a displacement is taken per vertex of the uncut mesh, each
+// face's differences carried over the seams by their rotations. Applied to the input map
+// itself (near-harmonic, seam-consistent) its rows nearly cancel at the vertices a seam passes
+// as elsewhere (a wrong turn at a seam would leave a quarter of the ring's terms); and the
+// option changes the quantization's quadratic: with it, the rounded map's displacement has a
+// lower bi-Laplacian energy.
+TEST(QuadPipeline, DisplacementSmoothnessCarriesDifferencesOverTheSeams)
+{
+  Mesh m;
+  SSP::Parameterization_report pr;
+  UV_map uv = parameterize_demo("elephant.off", SSP::Parameterization_options(), m, pr);
+  ASSERT_EQ(pr.code, SSP::OK) << pr.message;
+  SSP::Seamless_space<Mesh> space;
+  ASSERT_EQ(space_of_run(m, space), SSP::OK);
+  EXPECT_EQ(SSP::Integer_grid_options().displacement_smoothness, 0.);
+  typedef std::complex<double> C;
+  SSP::Integer_grid_options go;
+  go.max_refinements = 0;
+  go.max_stiffening_rounds = 0;
+  go.max_untangling_rounds = 0;
+  go.max_rounding_moves = 0;
+  SSP::internal::Integer_grid_quantizer<Mesh, UV_map> plain(m, space, uv, go);
+  std::string message;
+  ASSERT_TRUE(plain.read_input(message)) << message;
+  std::vector<double> mass;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> G(plain.displacement_laplacian(mass));
+  ASSERT_GT(mass.size(), std::size_t(m.number_of_vertices()) / 2);
+  ASSERT_EQ(G.rows(), Eigen::Index(2 * mass.size()));
+  // which wedges lie on a seam of a nonzero rotation
+  std::vector<char> turned(space.wedge_count(), 0);
+  for(const auto& se : space.seam_edges())
+    if(se.rotation % 4 != 0)
+      for(std::size_t w : {se.p1, se.p2, se.q1, se.q2}) turned[w] = 1;
+  Eigen::VectorXd x(2 * space.wedge_count());
+  for(std::size_t w = 0; w < space.wedge_count(); ++w)
+  {
+    x[Eigen::Index(2 * w)] = plain.x0[w].real();
+    x[Eigen::Index(2 * w + 1)] = plain.x0[w].imag();
+  }
+  const Eigen::VectorXd gx = G * x;
+  // each row's cancellation: |sum_j c_j x_j| against l sum_j |c_j| over the ring's wedges (not
+  // the vertex's own, the one of largest |c|), l the mean edge length of the map (within faces:
+  // a difference across a seam would hold its translation)
+  double l = 0.;
+  std::size_t edges = 0;
+  for(halfedge_descriptor hh : m.halfedges())
+    if(!m.is_border(hh))
+    {
+      l += std::abs(plain.x0[space.wedge(hh)] - plain.x0[space.wedge(m.next(hh))]);
+      ++edges;
+    }
+  l /= double(edges);
+  double worst_turned = 0., mean_turned = 0., mean_other = 0.;
+  std::size_t n_turned = 0, n_other = 0;
+  for(Eigen::Index i = 0; i < G.rows(); i += 2)
+  {
+    std::vector<std::pair<std::size_t, C>> c;  // wedge -> complex coefficient (from the real row)
+    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(G, i); it; ++it)
+    {
+      const std::size_t w = std::size_t(it.col() / 2);
+      if(c.empty() || c.back().first != w) c.emplace_back(w, C(0, 0));
+      if(it.col() % 2 == 0) c.back().second += C(it.value(), 0);
+      else c.back().second += C(0, -it.value());
+    }
+    std::size_t own = c[0].first;
+    double biggest = 0.;
+    for(const auto& e : c)
+      if(std::abs(e.second) > biggest) { biggest = std::abs(e.second); own = e.first; }
+    const bool on_turned_seam = turned[own] != 0;  // the vertex itself on such a seam
+    double terms = 0.;
+    for(const auto& e : c)
+      if(e.first != own) terms += std::abs(e.second) * l;
+    ASSERT_GT(terms, 0.);
+    const double ratio = std::abs(C(gx[i], gx[i + 1])) / terms;
+    if(on_turned_seam) { worst_turned = (std::max)(worst_turned, ratio); mean_turned += ratio; ++n_turned; }
+    else { mean_other += ratio; ++n_other; }
+  }
+  ASSERT_GT(n_turned, 20u);
+  mean_turned /= double(n_turned);
+  mean_other /= double(n_other);
+  std::cout << "elephant: Laplacian of the input map, |L x| / sum |terms|: mean " << mean_other << " at " << n_other
+            << " vertices off the seams that turn, " << mean_turned << " (worst " << worst_turned << ") at " << n_turned
+            << " on them" << std::endl;
+  // (a ring half turned by a quarter or half turn would leave about half its terms)
+  EXPECT_LT(mean_other, 0.1);
+  EXPECT_LT(mean_turned, 0.1);  // (0.20 with the rotations' directions swapped)
+
+  // the option's effect on the rounded map's displacement d = x - x0 / h
+  const double h = std::sqrt(std::abs(plain.uv_area) / 1000.);
+  const SSP::Integer_grid_report r0 = plain.run(h);
+  SSP::Integer_grid_options smooth_options = go;
+  smooth_options.displacement_smoothness = 1.;
+  SSP::internal::Integer_grid_quantizer<Mesh, UV_map> smooth(m, space, uv, smooth_options);
+  ASSERT_TRUE(smooth.read_input(message)) << message;
+  const SSP::Integer_grid_report r1 = smooth.run(h);
+  EXPECT_EQ(r0.unsatisfiable, 0u);
+  EXPECT_EQ(r1.unsatisfiable, 0u);
+  auto bilaplacian_energy = [&](const std::vector<C>& xg) {
+    Eigen::VectorXd d(2 * space.wedge_count());
+    for(std::size_t w = 0; w < space.wedge_count(); ++w)
+    {
+      const C dw = xg[w] - plain.x0[w] / h;
+      d[Eigen::Index(2 * w)] = dw.real();
+      d[Eigen::Index(2 * w + 1)] = dw.imag();
+    }
+    const Eigen::VectorXd gd = G * d;
+    double e = 0.;
+    for(std::size_t i = 0; i < mass.size(); ++i)
+      e += (gd[Eigen::Index(2 * i)] * gd[Eigen::Index(2 * i)] + gd[Eigen::Index(2 * i + 1)] * gd[Eigen::Index(2 * i + 1)]) / mass[i];
+    return e;
+  };
+  const double e0 = bilaplacian_energy(plain.x), e1 = bilaplacian_energy(smooth.x);
+  std::cout << "elephant at h " << h << ": bi-Laplacian energy of the displacement " << e0 << " (Dirichlet alone, "
+            << r0.flipped_faces << " flipped) -> " << e1 << " (displacement_smoothness 1, " << r1.flipped_faces << " flipped)" << std::endl;
+  EXPECT_LT(e1, 0.5 * e0);
 }
 
 // parameterization_options_for_quads() and Cross_field_options::cone_merge_length on CGAL's
@@ -1165,6 +1289,41 @@ TEST(QuadPipeline, OptionsForQuadsMergeConesAtTheQuadScale)
     if(qe.input_vertex[i] < 0 || qe.on_boundary[i]) continue;
     EXPECT_EQ(qe.valence[i], 4 - cone[vertex_descriptor(Mesh::size_type(qe.input_vertex[i]))]) << "quad vertex " << i;
   }
+  EXPECT_FALSE(g.smoothness_fallback);  // the Dirichlet quadratic did it, at the 3rd grid size
+
+  // Integer_grid_options::displacement_smoothness and fallback_displacement_smoothness at the
+  // 2nd grid size alone (no refinement, no untangling): the Dirichlet quadratic's rounded map
+  // flips there, the one with the bi-Laplacian of the displacement (0.1) does not
+  EXPECT_EQ(SSP::Integer_grid_options().fallback_displacement_smoothness, 0.1);
+  SSP::Integer_grid_options second = go;
+  second.quad_size = g.quad_size / go.refinement_factor;
+  second.max_refinements = 0;
+  second.max_untangling_rounds = 0;
+  SSP::Integer_grid_options dirichlet = second, smooth = second;
+  dirichlet.fallback_displacement_smoothness = 0.;
+  smooth.displacement_smoothness = 0.1;
+  smooth.fallback_displacement_smoothness = 0.;
+  Mesh q1, q2, q3;
+  SSP::Quad_extraction_report e3;
+  const SSP::Integer_grid_report g1 = SSP::quad_mesh_from_seamless_map(m, uv, q1, dirichlet);
+  const SSP::Integer_grid_report g2 = SSP::quad_mesh_from_seamless_map(m, uv, q2, smooth);
+  const SSP::Integer_grid_report g3 = SSP::quad_mesh_from_seamless_map(m, uv, q3, second, &e3);
+  std::cout << "at h " << second.quad_size << ": Dirichlet " << (g1.ok ? "ok" : g1.message) << "; with the bi-Laplacian "
+            << (g2.ok ? "ok" : g2.message) << "; with the fallback " << (g3.ok ? "ok" : g3.message) << ", " << e3.quads
+            << " quads" << std::endl;
+  EXPECT_FALSE(g1.ok);
+  EXPECT_GT(g1.flipped_faces, 0u);
+  EXPECT_FALSE(g1.smoothness_fallback);
+  EXPECT_TRUE(g2.ok) << g2.message;
+  EXPECT_FALSE(g2.smoothness_fallback);
+  ASSERT_TRUE(g3.ok) << g3.message;
+  EXPECT_TRUE(g3.smoothness_fallback);
+  EXPECT_EQ(g3.first_pass_attempts, 1);
+  EXPECT_EQ(g1.first_pass_attempts, 0);
+  EXPECT_EQ(g3.quad_size, second.quad_size);
+  EXPECT_TRUE(e3.manifold);
+  EXPECT_EQ(e3.genus, 0);
+  EXPECT_GE(g3.seconds, g1.seconds);  // (the Dirichlet attempt ran first)
 }
 
 } // namespace

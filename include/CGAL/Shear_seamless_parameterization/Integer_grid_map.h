@@ -65,12 +65,29 @@ struct Integer_grid_options
   bool consistent_rounding = true;
   /// when the rounded map flips a triangle (or a constraint cannot be made integral), the
   /// quantization is redone with `h` times `refinement_factor`, at most this many times (8:
-  /// down to 0.1 `h`, about 56 times the quads asked for; on a mesh whose cones are too close
+  /// down to 0.1 `h`, about 100 times the quads asked for; on a mesh whose cones are too close
   /// for the coarse grids a valid quad mesh with many quads is preferred to none: beetle.off,
   /// boot.obj and mech-holes-shark.off at 1000 quads, valid at the 7th to 9th grid)
   int max_refinements = 8;
   /// the factor of `h` for each refinement
   double refinement_factor = 0.75;
+  /// weight of the bi-Laplacian of the displacement (the rounded map minus the scaled input),
+  /// relative to the first quad size squared, beside its Dirichlet energy in the quantization's
+  /// quadratic (0: Dirichlet alone). The Dirichlet energy's response to a point moved by
+  /// rounding decays like log r: on a mesh much finer than the grid, a cone's neighbours stay
+  /// behind while the cone moves up to half a grid unit, and their triangles flip; the
+  /// bi-Laplacian's (r^2 log r) carries a neighbourhood along nearly rigidly. Its Laplacian is
+  /// taken per vertex of the uncut mesh (the faces' differences carried over the seams by
+  /// their rotations), at the interior vertices that are no cones. The term is made once per
+  /// call with the first quad size (the factorization serves every refinement): a run at a
+  /// refined size given as `quad_size` weighs it less
+  double displacement_smoothness = 0.;
+  /// when no grid size gives a valid map (and the untangling does not either), the whole
+  /// quantization is redone with `displacement_smoothness` this value (0: not redone). Not the
+  /// first choice for its cost: the bi-Laplacian's wider stencil makes the quantization 2-5
+  /// times slower (refined_elephant.off, 89k faces: refused with the Dirichlet energy alone, 68
+  /// wound vertices after the untangling; valid with 0.1 at the 7th grid)
+  double fallback_displacement_smoothness = 0.1;
   /// when the rounded map flips triangles, at most this many *rounding moves* before the
   /// stiffening: one fixed integer changed by +-1 at a time (the set of fixed unknowns kept),
   /// among the `rounding_candidates` the gradient of a penalty on thin and flipped faces names,
@@ -129,6 +146,8 @@ struct Integer_grid_report
   std::size_t wound_vertices = 0;  ///< interior vertices whose UV angle sum differs from the input's by full turns (a map refused for it)
   int stiffening_rounds = 0;       ///< stiffening rounds of the last quantization (see `Integer_grid_options::max_stiffening_rounds`)
   int untangling_rounds = 0;       ///< untangling rounds of the last quantization (see `Integer_grid_options::max_untangling_rounds`)
+  bool smoothness_fallback = false;  ///< the map written (or the last failure) is of the quantization redone with `Integer_grid_options::fallback_displacement_smoothness` (`attempts` are then that pass's)
+  int first_pass_attempts = 0;     ///< with `smoothness_fallback`: the quantizations of the first pass, which failed
   bool untangled = false;          ///< whether the map written was untangled (it flipped after the stiffening)
   int homotopy_steps = 0;          ///< steps of the homotopy of the last quantization (`Integer_grid_options::max_homotopy_steps`)
   bool continued = false;          ///< whether the map written came from the homotopy (it flipped after the stiffening)
@@ -139,6 +158,7 @@ struct Integer_grid_report
 namespace internal {
 
 // One quantization at grid size h: the map closest to the scaled input in the Dirichlet sense
+// (plus, optionally, the bi-Laplacian of the displacement: displacement_smoothness)
 // (sum_f A_f |J_f - J_f^0|^2, plus a tiny pull to the input) among the seamless maps with the
 // rounded constraints, fixed greedily (closest to an integer first, Bommes et al. 2009), each
 // constraint added through the Schur complement of one Cholesky factorization.
@@ -170,6 +190,7 @@ public:
   typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
   std::unique_ptr<Solver> base_solver;   // of H (the same for every h)
   std::unique_ptr<Solver> stiff_solver;  // of the stiffened H (its pattern analyzed once)
+  Eigen::SparseMatrix<double> smoothness;  // the bi-Laplacian term (displacement_smoothness), built at the first run
   Eigen::MatrixXd S_cache;               // F H^-1 F^T (the same for every h)
   long s_rows[2] = {-1, -1};             // the rows of fixed_rows that give the global translation (affine_problem())
   double uv_area = 0.;
@@ -673,6 +694,97 @@ public:
     add_complex(re, im, space.free_count(), factor);
   }
 
+  // beta G^T M^-1 G, G the Laplacian of a wedge displacement d at each interior vertex that is
+  // no cone, M its third of the ring's area: in the frame of the vertex's first face, each
+  // face's differences (in its own chart, where the seams' translations cancel) turned back by
+  // the rotations of the seams crossed on the way round (uv differences on a seam's second
+  // side are R^k times the first side's)
+  Eigen::SparseMatrix<double> displacement_bilaplacian(double beta) const
+  {
+    std::vector<double> mass;
+    const Eigen::SparseMatrix<double> G = displacement_laplacian(mass);
+    Eigen::VectorXd inverse_mass(2 * mass.size());
+    for(std::size_t i = 0; i < mass.size(); ++i) inverse_mass[Eigen::Index(2 * i)] = inverse_mass[Eigen::Index(2 * i + 1)] = beta / mass[i];
+    const Eigen::SparseMatrix<double> Gt = G.transpose();
+    return Eigen::SparseMatrix<double>(Gt * inverse_mass.asDiagonal() * G);
+  }
+  // G (rows u, v per vertex) and the vertices' masses
+  Eigen::SparseMatrix<double> displacement_laplacian(std::vector<double>& mass) const
+  {
+    const std::size_t n = space.wedge_count();
+    std::map<std::pair<std::size_t, std::size_t>, int> rotation;  // (side-1 wedge, side-2 wedge) -> k
+    for(const auto& se : space.seam_edges())
+    {
+      rotation[{se.p1, se.p2}] = se.rotation;
+      rotation[{se.q1, se.q2}] = se.rotation;
+    }
+    std::vector<Eigen::Triplet<double>> gt;
+    mass.clear();
+    for(auto v : vertices(tm))
+    {
+      const auto ii = input_index.find(v);
+      if(ii == input_index.end() || ii->second != 0 || is_border(v, tm)) continue;
+      std::map<std::size_t, C> coefficient;  // wedge -> complex coefficient of the row
+      C frame(1, 0);
+      std::size_t prev_wedge = std::size_t(-1), first_wedge = std::size_t(-1);
+      double area = 0.;
+      bool ok = true;
+      // the frame change from the face of wedge wa to the next one's, wb (false: no seam edge)
+      auto carry = [&](std::size_t wa, std::size_t wb) {
+        if(wa == wb) return true;
+        auto it = rotation.find({wa, wb});
+        if(it != rotation.end()) frame *= std::conj(quarter_turns(it->second));
+        else if((it = rotation.find({wb, wa})) != rotation.end()) frame *= quarter_turns(it->second);
+        else return false;
+        return true;
+      };
+      for(auto hh : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+      {
+        const std::size_t wv = space.wedge(hh);
+        if(prev_wedge == std::size_t(-1)) first_wedge = wv;
+        else if(!carry(prev_wedge, wv)) { ok = false; break; }
+        prev_wedge = wv;
+        // the face of hh: corners v (wedge wv), a = target(next(hh)), b = source(hh)
+        const auto ha = next(hh, tm), hb = prev(hh, tm);
+        const auto p = get(CGAL::vertex_point, tm, v);
+        const auto a = get(CGAL::vertex_point, tm, target(ha, tm));
+        const auto b = get(CGAL::vertex_point, tm, target(hb, tm));
+        auto cot = [](const auto& o, const auto& q, const auto& r) {  // at o
+          const double ux = double(q.x() - o.x()), uy = double(q.y() - o.y()), uz = double(q.z() - o.z());
+          const double vx = double(r.x() - o.x()), vy = double(r.y() - o.y()), vz = double(r.z() - o.z());
+          const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+          const double cr = std::sqrt(cx * cx + cy * cy + cz * cz);
+          return cr > 0 ? (ux * vx + uy * vy + uz * vz) / cr : 0.;
+        };
+        const double wa = 0.5 * cot(b, p, a), wb = 0.5 * cot(a, b, p);  // edges (v,a) and (v,b)
+        coefficient[space.wedge(ha)] += frame * wa;
+        coefficient[space.wedge(hb)] += frame * wb;
+        coefficient[wv] -= frame * (wa + wb);
+        const double ux = double(a.x() - p.x()), uy = double(a.y() - p.y()), uz = double(a.z() - p.z());
+        const double vx = double(b.x() - p.x()), vy = double(b.y() - p.y()), vz = double(b.z() - p.z());
+        area += 0.5 * std::sqrt((uy * vz - uz * vy) * (uy * vz - uz * vy) + (uz * vx - ux * vz) * (uz * vx - ux * vz) +
+                                (ux * vy - uy * vx) * (ux * vy - uy * vx)) / 3.;
+      }
+      // round the ring, the frame is back (else the vertex is a cone the UV angles missed)
+      if(!ok || !carry(prev_wedge, first_wedge) || std::abs(frame - C(1, 0)) > 1e-9 || !(area > 0)) continue;
+      const int row = int(mass.size());
+      for(const auto& e : coefficient)
+      {
+        const C c = e.second;
+        const int iu = int(2 * e.first), iv = iu + 1;
+        // (c d): real row c.re du - c.im dv, imaginary row c.im du + c.re dv
+        gt.emplace_back(2 * row, iu, c.real());
+        gt.emplace_back(2 * row, iv, -c.imag());
+        gt.emplace_back(2 * row + 1, iu, c.imag());
+        gt.emplace_back(2 * row + 1, iv, c.real());
+      }
+      mass.push_back(area);
+    }
+    Eigen::SparseMatrix<double> G(int(2 * mass.size()), int(2 * n));
+    G.setFromTriplets(gt.begin(), gt.end());
+    return G;
+  }
+
   Integer_grid_report run(double h)
   {
     Integer_grid_report r;
@@ -727,6 +839,11 @@ public:
       for(std::size_t i = 0; i < 2 * n; ++i) lt.emplace_back(int(i), int(i), eps);
       Eigen::SparseMatrix<double> L(int(2 * n), int(2 * n));
       L.setFromTriplets(lt.begin(), lt.end());
+      if(options.displacement_smoothness > 0)
+      {
+        if(smoothness.rows() == 0) smoothness = displacement_bilaplacian(options.displacement_smoothness * h * h);
+        L += smoothness;
+      }
       return L;
     };
     Eigen::SparseMatrix<double> L = laplacian();
@@ -1711,6 +1828,19 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
       r.untangling_rounds = rounds;
     }
   }
+  // (not for constraints that could not be made integral: another quadratic does not change them)
+  if(!done && r.unsatisfiable == 0 && options.fallback_displacement_smoothness > 0 &&
+     options.displacement_smoothness != options.fallback_displacement_smoothness)
+  {
+    Integer_grid_options again = options;
+    again.displacement_smoothness = options.fallback_displacement_smoothness;
+    again.fallback_displacement_smoothness = 0.;
+    const Integer_grid_report first = r;
+    r = compute_integer_grid_map(tm, space, uv, out, again, accept);
+    r.smoothness_fallback = true;
+    r.first_pass_attempts = first.attempts;
+    if(!r.ok) r.message = first.message + "; redone with the bi-Laplacian term: " + r.message;
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -1835,6 +1965,7 @@ struct Quad_mesh_output
   {
     std::ostringstream s;
     s << "quads       h " << grid.quad_size << " (" << grid.attempts << " quantization" << (grid.attempts == 1 ? "" : "s")
+      << (grid.smoothness_fallback ? " redone with the bi-Laplacian term after " + std::to_string(grid.first_pass_attempts) : std::string())
       << ", " << grid.rounded << " rounded, " << grid.rounding_moves << " rounding moves, " << grid.implied
       << " implied integer constraints): " << extraction.quads
       << " quads, " << extraction.vertices << " vertices, " << extraction.irregular_vertices.size()
