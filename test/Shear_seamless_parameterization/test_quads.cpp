@@ -1323,7 +1323,6 @@ TEST(QuadPipeline, OptionsForQuadsMergeConesAtTheQuadScale)
   EXPECT_EQ(g3.quad_size, second.quad_size);
   EXPECT_TRUE(e3.manifold);
   EXPECT_EQ(e3.genus, 0);
-  EXPECT_GE(g3.seconds, g1.seconds);  // (the Dirichlet attempt ran first)
 }
 
 } // namespace

@@ -235,6 +235,17 @@ public:
   {
     switch(((k % 4) + 4) % 4) { case 0: return C(1, 0); case 1: return C(0, 1); case 2: return C(-1, 0); default: return C(0, -1); }
   }
+  // at corner o of triangle (o, q, r): the dot and the norm of the cross product of q - o and
+  // r - o (cot = dot / cross, area = cross / 2)
+  template <class P>
+  static std::pair<double, double> corner_dot_cross(const P& o, const P& q, const P& r)
+  {
+    const double ux = double(q.x() - o.x()), uy = double(q.y() - o.y()), uz = double(q.z() - o.z());
+    const double vx = double(r.x() - o.x()), vy = double(r.y() - o.y()), vz = double(r.z() - o.z());
+    const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    return {ux * vx + uy * vy + uz * vz, std::sqrt(cx * cx + cy * cy + cz * cz)};
+  }
+
 
   bool read_input(std::string& message)
   {
@@ -749,21 +760,12 @@ public:
         const auto p = get(CGAL::vertex_point, tm, v);
         const auto a = get(CGAL::vertex_point, tm, target(ha, tm));
         const auto b = get(CGAL::vertex_point, tm, target(hb, tm));
-        auto cot = [](const auto& o, const auto& q, const auto& r) {  // at o
-          const double ux = double(q.x() - o.x()), uy = double(q.y() - o.y()), uz = double(q.z() - o.z());
-          const double vx = double(r.x() - o.x()), vy = double(r.y() - o.y()), vz = double(r.z() - o.z());
-          const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-          const double cr = std::sqrt(cx * cx + cy * cy + cz * cz);
-          return cr > 0 ? (ux * vx + uy * vy + uz * vz) / cr : 0.;
-        };
-        const double wa = 0.5 * cot(b, p, a), wb = 0.5 * cot(a, b, p);  // edges (v,a) and (v,b)
+        auto cot = [](const std::pair<double, double>& dc) { return dc.second > 0 ? dc.first / dc.second : 0.; };
+        const double wa = 0.5 * cot(corner_dot_cross(b, p, a)), wb = 0.5 * cot(corner_dot_cross(a, b, p));  // edges (v,a) and (v,b)
         coefficient[space.wedge(ha)] += frame * wa;
         coefficient[space.wedge(hb)] += frame * wb;
         coefficient[wv] -= frame * (wa + wb);
-        const double ux = double(a.x() - p.x()), uy = double(a.y() - p.y()), uz = double(a.z() - p.z());
-        const double vx = double(b.x() - p.x()), vy = double(b.y() - p.y()), vz = double(b.z() - p.z());
-        area += 0.5 * std::sqrt((uy * vz - uz * vy) * (uy * vz - uz * vy) + (uz * vx - ux * vz) * (uz * vx - ux * vz) +
-                                (ux * vy - uy * vx) * (ux * vy - uy * vx)) / 3.;
+        area += 0.5 * corner_dot_cross(p, a, b).second / 3.;
       }
       // round the ring, the frame is back (else the vertex is a cone the UV angles missed)
       if(!ok || !carry(prev_wedge, first_wedge) || std::abs(frame - C(1, 0)) > 1e-9 || !(area > 0)) continue;
@@ -817,11 +819,7 @@ public:
           const auto p = get(CGAL::vertex_point, tm, target(hs[i], tm));
           const auto a = get(CGAL::vertex_point, tm, target(hs[(i + 1) % 3], tm));
           const auto b = get(CGAL::vertex_point, tm, target(hs[(i + 2) % 3], tm));
-          const double ux = double(a.x() - p.x()), uy = double(a.y() - p.y()), uz = double(a.z() - p.z());
-          const double vx = double(b.x() - p.x()), vy = double(b.y() - p.y()), vz = double(b.z() - p.z());
-          const double dot = ux * vx + uy * vy + uz * vz;
-          const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-          const double cr = std::sqrt(cx * cx + cy * cy + cz * cz);
+          const auto [dot, cr] = corner_dot_cross(p, a, b);
           const double wgt = cr > 0 ? 0.5 * fw * dot / cr : 0.;
           const std::size_t wa = space.wedge(hs[(i + 1) % 3]), wb = space.wedge(hs[(i + 2) % 3]);
           for(int c = 0; c < 2; ++c)
