@@ -70,7 +70,7 @@ struct Row
 {
   std::string model, configuration, status = "ok";
   int table = 0;
-  std::size_t faces = 0, cones = 0, flipped = 0;
+  std::size_t faces = 0, cones = 0, flipped = 0, wound = 0;
   int iterations = 0;
   double theta = 0., tau = 0., k = 0., xi = 0., hessian = 0., solve = 0., line_search = 0., total = 0., init = 0.;
   double seam_residual = 0.;
@@ -294,6 +294,7 @@ int main(int argc, char** argv)
       r.k = rep.distortion.k_stats.mean;
       r.xi = rep.distortion.xi_stats.mean;
       r.flipped = rep.flipped_faces;
+      r.wound = rep.wound_vertices;
       r.seam_residual = rep.seam_residual;
       r.iterations = rep.newton.iterations;
       r.stop = rep.newton.stop_reason;
@@ -360,7 +361,7 @@ int main(int argc, char** argv)
   js << "[";
   csv << "model,faces,cones,table,configuration,status,theta,tau,k,xi,iterations,stop,hessian_seconds_per_iteration,"
          "solve_seconds_per_iteration,line_search_seconds_per_iteration,optimization_seconds,init_seconds,flipped_faces,seam_residual,"
-         "initial_energy,final_energy,field_seconds,cut_seconds,space_seconds,layout_seconds\n";
+         "initial_energy,final_energy,field_seconds,cut_seconds,space_seconds,layout_seconds,wound_vertices\n";
   for(std::size_t i = 0; i < rows.size(); ++i)
   {
     const Row& r = rows[i];
@@ -374,13 +375,14 @@ int main(int argc, char** argv)
        << ", \"flipped_faces\": " << r.flipped << ", \"seam_residual\": " << json_number(r.seam_residual)
        << ", \"initial_energy\": " << json_number(r.initial_energy) << ", \"final_energy\": " << json_number(r.final_energy)
        << ", \"field_seconds\": " << json_number(r.field) << ", \"cut_seconds\": " << json_number(r.cut)
-       << ", \"space_seconds\": " << json_number(r.space) << ", \"layout_seconds\": " << json_number(r.layout) << "}";
+       << ", \"space_seconds\": " << json_number(r.space) << ", \"layout_seconds\": " << json_number(r.layout)
+       << ", \"wound_vertices\": " << r.wound << "}";
     csv << r.model << "," << r.faces << "," << r.cones << "," << r.table << "," << r.configuration << "," << r.status << ","
         << json_number(r.theta) << "," << json_number(r.tau) << "," << json_number(r.k) << "," << json_number(r.xi) << ","
         << r.iterations << "," << r.stop << "," << json_number(r.hessian) << "," << json_number(r.solve) << ","
         << json_number(r.line_search) << "," << json_number(r.total) << "," << json_number(r.init) << "," << r.flipped << ","
         << json_number(r.seam_residual) << "," << std::setprecision(12) << r.initial_energy << "," << r.final_energy << ","
-        << json_number(r.field) << "," << json_number(r.cut) << "," << json_number(r.space) << "," << json_number(r.layout) << "\n";
+        << json_number(r.field) << "," << json_number(r.cut) << "," << json_number(r.space) << "," << json_number(r.layout) << "," << r.wound << "\n";
   }
   js << "]\n";
   bool ok = true;

@@ -188,7 +188,8 @@ static std::string json_of(const SSP::Parameterization_report& r)
     << ", \"theta_mean\": " << json_number(r.distortion.theta_stats.mean)
     << ", \"theta_max\": " << json_number(r.distortion.theta_stats.max) << ", \"tau_mean\": " << json_number(r.distortion.tau_stats.mean)
     << ", \"k_mean\": " << json_number(r.distortion.k_stats.mean) << ", \"xi_mean\": " << json_number(r.distortion.xi_stats.mean)
-    << ", \"flipped_faces\": " << r.flipped_faces << ", \"seam_residual\": " << json_number(r.seam_residual)
+    << ", \"flipped_faces\": " << r.flipped_faces << ", \"wound_vertices\": " << r.wound_vertices
+    << ", \"seam_residual\": " << json_number(r.seam_residual)
     << ", \"iterations\": " << r.newton.iterations << ", \"stop_reason\": " << json_string(r.newton.stop_reason)
     << ", \"initial_energy\": " << json_number(r.newton.initial_energy) << ", \"final_energy\": " << json_number(r.newton.final_energy)
     << ", \"hessian_seconds_per_iteration\": " << json_number(mean.hessian_seconds)
@@ -524,7 +525,10 @@ struct Program
                 << r.iso_lines.corner_conflicts << ", curves released " << r.iso_lines.released_curves
                 << ", released for the layout " << r.iso_lines.released_for_layout << ")\n";
     std::cout << "layout      flipped after Poisson " << r.layout.flipped_after_poisson << ", after stiffening "
-              << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling << "\n\n";
+              << r.layout.flipped_after_stiffening << ", after untangling " << r.layout.flipped_after_untangling
+              << (r.wound_vertices > 0 ? "; " + std::to_string(r.wound_vertices) + " wound vertices (angle sums off the cones' by "
+                                         "full turns: flip-free but not locally injective there)" : std::string())
+              << "\n\n";
     std::cout << "| configuration | theta | tau | k | xi | it | Hess s/it | solve s/it | total s | flipped |\n"
                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     auto row = [](const std::string& label, const SSP::Parameterization_report& q) {

@@ -75,7 +75,7 @@ TEST(Initial_layout, cube_layout_is_exactly_the_frames)
 namespace {
 
 // the initial layout of every listed mesh: locally injective (exact predicate), seamless, and
-// without wound vertices (except on cheese.off)
+// without wound vertices
 void expect_injective_layouts(const std::vector<std::string>& files)
 {
   std::printf("| mesh | #faces | #cones | flipped after Poisson | after stiffening (rounds) | after untangling | angle-sum failures | Poisson+stiffening s | untangling s |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -94,12 +94,9 @@ void expect_injective_layouts(const std::vector<std::string>& files)
     EXPECT_EQ(r.code, SSP::OK) << f;
     EXPECT_EQ(c.flipped_faces, 0u) << f;             // exact predicate
     EXPECT_LT(r.stats.seam_residual, 1e-12) << f;
-    // cheese.off (genus 133, ~1300 cones after cancelling adjacent pairs) is the one known
-    // failure: a few vertices in clusters of cones wind twice (see the closing note)
-    if(f == "cheese.off")
-      EXPECT_LE(c.angle_sum_failures, 20u) << f;
-    else
-      EXPECT_EQ(c.angle_sum_failures, 0u) << f;
+    // cheese.off (genus 133, 1310 cones) too, since the stiffening of design note 42 (it had up
+    // to 20); with the options for quads it has some (QuadPipeline.WoundVerticesOfTheLayoutAreReported)
+    EXPECT_EQ(c.angle_sum_failures, 0u) << f;
   }
 }
 

@@ -1434,3 +1434,45 @@ TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
   EXPECT_GT(across, 0u);
   EXPECT_EQ(coincident, 0u);
 }
+
+// Parameterization_report::wound_vertices counts the interior vertices whose UV angle sum is
+// not the field's cone angle: checked against the angle sums of the corner UVs the pipeline
+// wrote. cheese.off (genus 133) is the one mesh known to have such vertices, with the options
+// for quads (its nearby cone pairs cancelled, 956 cones left): the initial layout (Poisson,
+// stiffening, untangling) is flip-free there, but some of its cones and nearby ordinary vertices
+// trade a full turn. With the default options (1310 cones) it has none.
+TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
+{
+  Mesh m;
+  read_demo("cheese.off", m);
+  // the number of interior vertices whose angle sum is not the one of "v:cone_index"
+  auto wound = [](const Mesh& mesh, UV_map uv) {
+    const auto cones = mesh.property_map<vertex_descriptor, int>("v:cone_index");
+    EXPECT_TRUE(cones.second);
+    const std::vector<int> index = cone_indices(mesh, uv);
+    std::size_t n = 0;
+    for(vertex_descriptor v : mesh.vertices())
+      if(!mesh.is_border(v) && index[std::size_t(v)] != cones.first[v]) ++n;
+    return n;
+  };
+  SSP::Parameterization_options options = SSP::parameterization_options_for_quads(m, SSP::Integer_grid_options());
+  options.optimize = false;  // the Newton phase keeps the windings of its start
+  Mesh merged = m;
+  const UV_map uv = corner_uv(merged);
+  SSP::Parameterization_report report;
+  ASSERT_EQ(SSP::parameterize(merged, uv, options, &report), SSP::OK) << report.message;
+  EXPECT_GT(report.field.merged_cone_pairs, 0u);
+  EXPECT_EQ(report.flipped_faces, 0u);
+  EXPECT_GT(report.wound_vertices, 0u);
+  EXPECT_EQ(report.wound_vertices, wound(merged, uv));
+  std::printf("cheese.off, options for quads: %zu cones, %zu wound vertices\n", report.field.cones, report.wound_vertices);
+  // the default options: none
+  SSP::Parameterization_options plain;
+  plain.optimize = false;
+  Mesh all = m;
+  const UV_map uv2 = corner_uv(all);
+  SSP::Parameterization_report report2;
+  ASSERT_EQ(SSP::parameterize(all, uv2, plain, &report2), SSP::OK) << report2.message;
+  EXPECT_EQ(report2.wound_vertices, 0u);
+  EXPECT_EQ(wound(all, uv2), 0u);
+}

@@ -225,7 +225,7 @@ public:
   /// `options().optimize` is false), the global scale normalization (total UV area = total
   /// surface area), and the measures of the final map. Fills `report.newton`,
   /// `report.newton_timings`, `report.optimization_seconds`, `report.distortion`,
-  /// `report.flipped_faces` and `report.seam_residual`. Every stopping rule is relative: the
+  /// `report.flipped_faces`, `report.wound_vertices` and `report.seam_residual`. Every stopping rule is relative: the
   /// iterations do not depend on the units of the mesh the problem was built on.
   /// \param tm the mesh the problem was built on
   /// \param problem built with hinges when `needs_hinges()`
@@ -292,12 +292,15 @@ public:
       frames.push_back(problem.frame(i));
     }
     report.distortion = measure_distortion(J, areas, &frames);
-    report.flipped_faces = check_layout(tm, problem, x, cone_index).flipped_faces;
+    const Layout_check layout_check = check_layout(tm, problem, x, cone_index);
+    report.flipped_faces = layout_check.flipped_faces;
+    report.wound_vertices = layout_check.angle_sum_failures;
     report.seam_residual = problem.space().seam_residual(x);
     if(phase.enabled())
       phase.end(internal::format("theta %.2f, tau %.3f, k %.3f, ", report.distortion.theta_stats.mean,
                                  report.distortion.tau_stats.mean, report.distortion.k_stats.mean) +
-                internal::flipped_faces_phrase(report.flipped_faces));
+                internal::flipped_faces_phrase(report.flipped_faces) +
+                (report.wound_vertices > 0 ? ", " + std::to_string(report.wound_vertices) + " wound vertices" : std::string()));
     return report.flipped_faces == 0 ? OK : ERROR_FLIPPED_FACES;
   }
 

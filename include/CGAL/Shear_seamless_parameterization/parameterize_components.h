@@ -220,6 +220,7 @@ Error_code parameterize_each_component(SurfaceMesh& tm, CornerUVMap corner_uv,
     final_energy += r.areas.back() * pr.newton.final_energy;
     area_sum += r.areas.back();
     c.flipped_faces += pr.flipped_faces;
+    c.wound_vertices += pr.wound_vertices;
     c.seam_residual = (std::max)(c.seam_residual, pr.seam_residual);
     c.field_seconds += pr.field_seconds;
     c.cut_seconds += pr.cut_seconds;
