@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <fstream>
@@ -123,6 +124,41 @@ TEST(Initial_layout, shared_meshes_under_40k_faces)
     files.push_back(shared_dir + "/" + f);
   files.push_back(ssp_test::demo_dir() + "/cheese.off");
   expect_injective_layouts(files);
+}
+
+// Initial_layout_options::untangling_mu: with the old 0.1 the global untangling of man.off
+// (CGAL's demo data, 35k faces, 337 cones) unfolds the faces it folds on the way around the
+// wrong points: cones whose one-ring wraps a full turn short next to ordinary vertices wrapped
+// twice; with the default 0.01 it keeps every winding. Out of (0, 1): refused with a name.
+TEST(Initial_layout, untangling_mu_keeps_the_windings)
+{
+  Mesh m;
+  ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/man.off", m), SSP::OK);
+  auto run = [&](double mu, SSP::Parameterization_report& report) {
+    Mesh copy = m;
+    auto uv = copy.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+    SSP::Parameterization_options o;
+    o.optimize = false;  // the foldover-free optimization keeps the layout's windings
+    o.layout.untangling_mu = mu;
+    return SSP::parameterize(copy, uv, o, &report);
+  };
+  SSP::Parameterization_report old_mu, new_mu;
+  EXPECT_EQ(SSP::Initial_layout_options().untangling_mu, 0.01);
+  ASSERT_EQ(run(0.1, old_mu), SSP::OK) << old_mu.message;
+  ASSERT_EQ(run(0.01, new_mu), SSP::OK) << new_mu.message;
+  std::printf("man.off: wound vertices %zu with mu 0.1 (%d untangling rounds), %zu with 0.01 (%d)\n", old_mu.wound_vertices,
+              old_mu.layout.untangling_rounds, new_mu.wound_vertices, new_mu.layout.untangling_rounds);
+  EXPECT_EQ(old_mu.flipped_faces, 0u);
+  EXPECT_GT(old_mu.wound_vertices, 0u);
+  EXPECT_EQ(new_mu.flipped_faces, 0u);
+  EXPECT_EQ(new_mu.wound_vertices, 0u);
+  EXPECT_LT(new_mu.layout.untangling_rounds, old_mu.layout.untangling_rounds);
+  for(double bad : {0., 1., -0.5, std::nan("")})
+  {
+    SSP::Parameterization_report r;
+    EXPECT_EQ(run(bad, r), SSP::ERROR_WRONG_PARAMETER);
+    EXPECT_NE(r.message.find("untangling_mu"), std::string::npos) << r.message;
+  }
 }
 
 TEST(Newton_optimizer, energy_decreases_and_maps_stay_injective)

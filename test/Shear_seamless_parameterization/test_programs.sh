@@ -487,6 +487,8 @@ demo_sweep() {
     name=$(basename "$f")
     if "$P" "$f" --quiet --max-iterations 3 --json r.json > out.txt 2> err.txt; then
       [ "$(json r.json 'j["runs"][-1]["flipped_faces"]')" = 0 ] || { echo "FAILED $name: flipped faces"; bad=1; }
+      # no vertex wrapped a full turn more or less than its cone (man.off had 6 before note 47)
+      [ "$(json r.json 'j["runs"][-1]["wound_vertices"]')" = 0 ] || { echo "FAILED $name: wound vertices"; bad=1; }
       [ -z "${expected_error[$name]:-}" ] || echo "note  $name: now succeeds; remove it from expected_error"
       echo "ok    $name"
     elif [ -n "${expected_error[$name]:-}" ] && grep -q "${expected_error[$name]}" err.txt; then

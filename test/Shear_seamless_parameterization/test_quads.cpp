@@ -1439,8 +1439,9 @@ TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
 // not the field's cone angle: checked against the angle sums of the corner UVs the pipeline
 // wrote. cheese.off (genus 133) is the one mesh known to have such vertices, with the options
 // for quads (its nearby cone pairs cancelled, 956 cones left): the initial layout (Poisson,
-// stiffening, untangling) is flip-free there, but some of its cones and nearby ordinary vertices
-// trade a full turn. With the default options (1310 cones) it has none.
+// stiffening, untangling) is flip-free there, but a cone and a nearby ordinary vertex trade a
+// full turn (2 wound vertices; 106 with Initial_layout_options::untangling_mu = 0.1). With the
+// default options (1310 cones) it has none.
 TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
 {
   Mesh m;

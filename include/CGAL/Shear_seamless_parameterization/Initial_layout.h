@@ -51,6 +51,14 @@ struct Initial_layout_options
   int max_untangling_rounds = 100;  ///< rounds of (decrease epsilon, a few Newton steps)
   int newton_steps_per_round = 4;   ///< Newton iterations per value of epsilon
   double lambda = 0.5;              ///< area weight of the untangling energy
+  /// the untangling's first epsilon solves `chi(d_min, eps) = mu` (Garanzha et al. 2021; `d_min`
+  /// the smallest `det J`), in (0, 1): the smaller, the closer the energy is to a barrier for the
+  /// faces that are not flipped. It was 0.1: the first rounds then folded faces far from the
+  /// flipped ones and left them unfolded around the wrong point, a cone whose one-ring wraps a
+  /// full turn short and an ordinary vertex nearby wrapped twice (man.off of CGAL's demo data:
+  /// 3 such pairs after 30 + 4 rounds and 14.3 s of layout; with 0.01, none after 1 round, 2.1 s;
+  /// design note 47)
+  double untangling_mu = 0.01;
   int local_untangling_rings = 4;   ///< rings around flipped faces moved by the local untangling first (0: global only)
   /// rounds of each local attempt; it also ends after two rounds that leave as many faces
   /// flipped as before them (boot.obj: one face stayed flipped through 5 rounds, 1.1 s, and the
@@ -188,7 +196,7 @@ std::size_t untangle(const Seamless_problem<TriangleMesh>& problem, Eigen::Vecto
   };
   std::size_t flipped = count_flipped_faces(problem, x);
   double d_min = min_det(x);
-  double mu = 0.1;
+  double mu = options.untangling_mu;
   double eps = (d_min < mu) ? 2. * std::sqrt(mu * (mu - d_min)) : 1e-8;
   Newton_options nopt;
   nopt.foldover_free = false;
@@ -305,13 +313,15 @@ bool flipped_faces_are_movable(const Seamless_problem<TriangleMesh>& problem, co
 ///    2021 (`Untangling_energy`), a few Newton steps per value of epsilon, epsilon decreased as
 ///    the map improves, until every face is positive.
 /// The result satisfies the seam constraints exactly (it is `T y`).
-/// \return `OK`, `ERROR_SOLVER_FAILED`, or `ERROR_FLIPPED_FACES` if untangling did not finish
+/// \return `OK`, `ERROR_SOLVER_FAILED`, `ERROR_FLIPPED_FACES` if untangling did not finish, or
+///         `ERROR_WRONG_PARAMETER` if `options.untangling_mu` is not in (0, 1)
 template <class TriangleMesh, class SolverTraits = Default_solver_traits>
 Error_code compute_initial_layout(const Seamless_problem<TriangleMesh>& problem, Eigen::VectorXd& y,
                                   const Initial_layout_options& options = Initial_layout_options(),
                                   Initial_layout_statistics* statistics = nullptr)
 {
   typedef std::chrono::steady_clock Clock;
+  if(!(options.untangling_mu > 0. && options.untangling_mu < 1.)) return ERROR_WRONG_PARAMETER;
   Initial_layout_statistics st;
   auto t0 = Clock::now();
   // 1. Poisson: the energy is quadratic, so one Newton step from 0 is its minimizer. Then

@@ -354,6 +354,12 @@ private:
       phase.end("failed: " + *message);
       return ERROR_WRONG_PARAMETER;
     }
+    if(!(m_options.layout.untangling_mu > 0. && m_options.layout.untangling_mu < 1.))
+    {
+      *message = "Initial_layout_options::untangling_mu must be in (0, 1) (it is " + internal::format("%g", m_options.layout.untangling_mu) + ")";
+      phase.end("failed: " + *message);
+      return ERROR_WRONG_PARAMETER;
+    }
     if(!(m_options.field.cone_merge_length >= 0.) || !std::isfinite(m_options.field.cone_merge_length) ||
        !(m_options.field.cone_merge_distance >= 0.) || !std::isfinite(m_options.field.cone_merge_distance))
     {
