@@ -1447,9 +1447,9 @@ TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
   Mesh m;
   read_demo("cheese.off", m);
   // the number of interior vertices whose angle sum is not the one of "v:cone_index"
+  // (call it after an ASSERT that the pipeline wrote "v:cone_index")
   auto wound = [](const Mesh& mesh, UV_map uv) {
     const auto cones = mesh.property_map<vertex_descriptor, int>("v:cone_index");
-    EXPECT_TRUE(cones.second);
     const std::vector<int> index = cone_indices(mesh, uv);
     std::size_t n = 0;
     for(vertex_descriptor v : mesh.vertices())
@@ -1465,6 +1465,7 @@ TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
   EXPECT_GT(report.field.merged_cone_pairs, 0u);
   EXPECT_EQ(report.flipped_faces, 0u);
   EXPECT_GT(report.wound_vertices, 0u);
+  ASSERT_TRUE((merged.property_map<vertex_descriptor, int>("v:cone_index").second));
   EXPECT_EQ(report.wound_vertices, wound(merged, uv));
   std::printf("cheese.off, options for quads: %zu cones, %zu wound vertices\n", report.field.cones, report.wound_vertices);
   // the default options: none
@@ -1475,5 +1476,6 @@ TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
   SSP::Parameterization_report report2;
   ASSERT_EQ(SSP::parameterize(all, uv2, plain, &report2), SSP::OK) << report2.message;
   EXPECT_EQ(report2.wound_vertices, 0u);
+  ASSERT_TRUE((all.property_map<vertex_descriptor, int>("v:cone_index").second));
   EXPECT_EQ(wound(all, uv2), 0u);
 }

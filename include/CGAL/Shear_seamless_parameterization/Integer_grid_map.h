@@ -414,6 +414,9 @@ public:
     Initial_layout_options lo;
     // as before the layout's default became AMD: this untangling was not measured with it
     lo.ordering = Cholmod_ordering::METIS;
+    // as before the layout's default became 0.01 (design note 47): the quad sweeps of notes
+    // 44-46 ran with 0.1, the smaller value was not tried here
+    lo.untangling_mu = 0.1;
 #ifdef CGAL_SSP_QUAD_DEBUG
     lo.log = [](const std::string& line) { std::cerr << "quantization: " << line << "\n"; };
     std::cerr << "untangling: " << count_flipped_faces(problem, problem.x(y)) << " flipped (det J), dim " << restricted.subspace().dimension() << "\n";

@@ -48,7 +48,7 @@ Error_code compute_seamless_start(SurfaceMesh& tm, const Parameterization_option
 /// energy of `options` (unless `options.optimize` is false), the global scale normalization
 /// (total UV area = total surface area), and the measures of the final map. Fills
 /// `report.newton`, `report.optimization_seconds`, `report.distortion`,
-/// `report.flipped_faces` and `report.seam_residual`; logs the Newton and measure phases to
+/// `report.flipped_faces`, `report.wound_vertices` and `report.seam_residual`; logs the Newton and measure phases to
 /// `options.log`. Every stopping rule of the optimizer is relative, so the iterations do not
 /// depend on the units of the mesh the problem was built on (up to round-off).
 /// \param tm the mesh the problem was built on
