@@ -178,6 +178,50 @@ TEST(Cross_field, boundary_ear_corners_give_ears_equal_angles_to_both_edges)
   }
 }
 
+// The index of a boundary vertex is the corner of a map whose boundary edges are iso-lines on
+// the axes nearest to them (each edge snapped to its face's cross): an ear's corner is then a
+// quarter turn with boundary_ear_corners, also at ears of more than 135 degrees (rounded,
+// index 0: a flat triangle) and less than 45 (index 2: a corner of 0). A quad A B C D cut
+// along A C, ear B of 160 degrees and ear D of 30: before, the ears got 0 and 2 and the
+// indices summed to 4 chi only by luck; beetle.off (two ears of 178 degrees) summed to
+// 4 chi - 2, and its quad mesh had 2 irregular boundary vertices more than the field's cones.
+// Now the indices sum to 4 chi exactly, with no boundary residual, with or without the option.
+TEST(Cross_field, boundary_index_is_the_corner_of_the_snapped_boundary_edges)
+{
+  Mesh m;
+  const double t = std::tan(10. * M_PI / 180.), d = 1. / std::tan(15. * M_PI / 180.);
+  const Vertex a = m.add_vertex(Kernel::Point_3(0, 0, 0)), b = m.add_vertex(Kernel::Point_3(1, t, 0)),
+               c = m.add_vertex(Kernel::Point_3(2, 0, 0)), dv = m.add_vertex(Kernel::Point_3(1, -d, 0));
+  ASSERT_TRUE(m.add_face(a, dv, c) != Mesh::null_face());
+  ASSERT_TRUE(m.add_face(a, c, b) != Mesh::null_face());
+  auto sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+  auto angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+  auto matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+  auto cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+  for(bool on : {false, true})
+  {
+    SSP::Cross_field_options options;
+    options.boundary_ear_corners = on;
+    ASSERT_EQ(SSP::compute_cross_field(m, sharp, angle, options), SSP::OK);
+    SSP::Cross_field_statistics st;
+    SSP::compute_matchings_and_cones(m, angle, matching, cone, &st);
+    EXPECT_EQ(st.index_sum, 4) << on;  // chi = 1
+    EXPECT_LT(st.max_boundary_index_residual, 1e-9) << on;
+    SSP::Cross_field_statistics again;
+    ASSERT_EQ(SSP::compute_cone_indices(m, angle, matching, cone, &again), on ? SSP::OK : SSP::ERROR_INVALID_FIELD);
+    EXPECT_EQ(again.index_sum, 4) << on;
+    if(on)
+      for(Vertex v : {a, b, c, dv}) EXPECT_EQ(get(cone, v), 1) << v;  // a square: four corners of 90 degrees
+    else
+    {
+      // fixed to one of its edges, an ear keeps the rounded corner (the other edge 20 and 30
+      // degrees off its axis): B straight, D a corner of 0 (index 2, no layout realizes it)
+      EXPECT_EQ(get(cone, b), 0);
+      EXPECT_EQ(get(cone, dv), 2);
+    }
+  }
+}
+
 void expect_poincare_hopf(const std::string& dir, const std::vector<std::string>& files)
 {
   for(const std::string& f : files)

@@ -383,6 +383,35 @@ struct Chain
   double parameterize_seconds = 0.;
 };
 
+// irregular vertices exactly at the cones of the field ("v:cone_index"), inside and on the
+// boundary: every quad vertex at an input vertex has valence 4 - index inside, 3 - index on the
+// boundary (a corner of 90 degrees, index 1, valence 2), and the irregular vertices are as many
+// as the cones; returns the number of boundary cones
+std::size_t expect_valences_at_cones(const Mesh& m, const SSP::Quad_extraction_report& q, const std::string& tag)
+{
+  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index");
+  EXPECT_TRUE(cone.second) << tag;
+  if(!cone.second) return 0;
+  std::size_t seen = 0, boundary_cones = 0, cones = 0;
+  for(std::size_t i = 0; i < q.vertices; ++i)
+  {
+    if(q.input_vertex[i] < 0) continue;
+    const vertex_descriptor v(Mesh::size_type(q.input_vertex[i]));
+    const int index = cone.first[v];
+    seen += index != 0;
+    EXPECT_EQ(bool(q.on_boundary[i]), m.is_border(v)) << tag << ": quad vertex " << i;
+    EXPECT_EQ(q.valence[i], (q.on_boundary[i] ? 3 : 4) - index) << tag << ": quad vertex " << i << " at input vertex " << v;
+  }
+  for(vertex_descriptor v : m.vertices())
+  {
+    cones += cone.first[v] != 0;
+    boundary_cones += cone.first[v] != 0 && m.is_border(v);
+  }
+  EXPECT_EQ(seen, cones) << tag << ": a cone that is no quad vertex";
+  EXPECT_EQ(q.irregular_vertices.size(), cones) << tag;
+  return boundary_cones;
+}
+
 void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c, const std::string& tag,
                bool corners_positive = true)
 {
@@ -418,18 +447,7 @@ void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c,
   const SSP::Quad_extraction_report& q = c.extraction;
   EXPECT_TRUE(q.manifold);
   EXPECT_TRUE(q.closed == CGAL::is_closed(m));
-  const auto cone = m.property_map<vertex_descriptor, int>("v:cone_index").first;
-  std::size_t cones_seen = 0;
-  for(std::size_t i = 0; i < q.vertices; ++i)
-  {
-    if(q.input_vertex[i] < 0 || q.on_boundary[i]) continue;
-    const int index = cone[vertex_descriptor(Mesh::size_type(q.input_vertex[i]))];
-    if(index != 0) ++cones_seen;
-    EXPECT_EQ(q.valence[i], 4 - index) << tag << ": quad vertex " << i;
-  }
-  std::size_t interior_cones = 0;
-  for(vertex_descriptor v : m.vertices()) interior_cones += cone[v] != 0 && !m.is_border(v);
-  EXPECT_EQ(cones_seen, interior_cones) << tag;
+  expect_valences_at_cones(m, q, tag);
   c.quality = SSP::quad_quality(c.quads);
   if(corners_positive) EXPECT_EQ(c.quality.non_positive_corners, 0u) << tag;
   std::cout << tag << ": " << pr.field.cones << " cones, h " << c.grid.quad_size << ", " << q.quads << " quads, "
@@ -705,6 +723,11 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
   EXPECT_GT(qr.quads, 3000u);
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(quads));
   for(auto f : quads.faces()) EXPECT_EQ(quads.degree(f), 4u);
+  // the boundary corners too: the ears of 27-44 degrees are corners of 90 (valence 2), their
+  // neighbours along the shorter edge of 270 (valence 4); before, the field said 0 and -2
+  const std::size_t boundary_cones = expect_valences_at_cones(m, qr, "mech-holes-shark");
+  EXPECT_GT(boundary_cones, 0u);
+  EXPECT_EQ(pr.field.cones, qr.irregular_vertices.size());
   std::size_t loops = 0;
   for(auto h : quads.halfedges())
     if(quads.is_border(h) && h == *std::min_element(CGAL::halfedges_around_face(h, quads).begin(),

@@ -77,9 +77,11 @@ struct Cross_field_statistics
   int index_sum = 0;                  ///< sum of the indices, in quarter turns (4 chi for a consistent field)
   /// largest distance of an interior vertex's computed index to its integer (a round-off check)
   double max_index_residual = 0.;
-  /// the same on the boundary, where it is not round-off: a face with two boundary edges is
-  /// aligned with one of them only (with `boundary_ear_corners`, with neither), so the index of
-  /// the vertices of its boundary edges is rounded
+  /// the same on the boundary. The index of a boundary vertex is the corner of a map whose two
+  /// boundary edges there are iso-lines on the axes of the cross nearest to them (each edge's
+  /// angle to its axis is subtracted), so it is an integer up to round-off too, also where a
+  /// face with two boundary edges is aligned with one of them only (with `boundary_ear_corners`,
+  /// with neither); before, such indices were rounded and this was up to 0.5
   double max_boundary_index_residual = 0.;
   int power_iterations = 0;           ///< inverse power iterations done (0 with constraints: one solve)
   double field_seconds = 0.;          ///< time of the field solve
@@ -373,9 +375,13 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
 /// `a_g = a_f + t_e + m pi/2 + eps`, `|eps| <= pi/4`, `t_e` the transport angle from `f` to `g`;
 /// stored modulo 4 (0 on boundary edges). Index of a vertex, in quarter turns:
 /// `(2/pi) (K_v + sum eps)` around the vertex (`K_v` the angle defect, `pi - angle sum` on the
-/// boundary), an integer; cones are the vertices with a non-zero index. On a closed mesh the
-/// indices sum to `4 chi` (Poincaré-Hopf), and on a mesh with boundary too when the field is
-/// aligned with the boundary.
+/// boundary), an integer; cones are the vertices with a non-zero index. On the boundary the two
+/// boundary edges at the vertex are snapped to the nearest axes of their faces' crosses (their
+/// angles to them, `delta_in - delta_out`, are added to `K_v`): the index is the corner of a map
+/// with the boundary on iso-lines, the one a quad mesh has there (valence `3 - index`), e.g. a
+/// quarter turn (index 1) at every ear with `Cross_field_options::boundary_ear_corners`. The
+/// indices sum to `4 chi` (Poincaré-Hopf; on the boundary the snapping angles cancel along each
+/// loop).
 ///
 /// An interior index above `max_interior_index` (at most 3: index 4 is a cone angle of 0, which
 /// no layout realizes) and a boundary index above 1 are moved to neighbours, a quarter turn at a
@@ -419,11 +425,13 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   int sum = 0;
   double max_residual = 0., max_boundary_residual = 0.;
   std::vector<int> index_of(idx.vertex_list.size(), 0);
+  std::vector<double> angle_of(idx.face_list.size(), 0.);  // (for the boundary edges' snapping)
+  for(std::size_t fi = 0; fi < idx.face_list.size(); ++fi) angle_of[fi] = get(face_angle, idx.face_list[fi]);
   for(auto v : vertices(tm))
   {
     const bool on_border = static_cast<bool>(is_border(v, tm));
     double real_index = 0.;
-    internal::real_vertex_index(tm, idx, geo, eps, v, real_index);
+    internal::real_vertex_index(tm, idx, geo, eps, v, real_index, &angle_of);
     const int index = int(std::lround(real_index));
     double& residual = on_border ? max_boundary_residual : max_residual;
     residual = (std::max)(residual, std::abs(real_index - index));
@@ -671,7 +679,9 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
 /// a cone cancellation, or those of another tool): across every interior edge the angle jump
 /// `a_g - a_f - transport` minus the matching's lift (the matching plus the multiple of 4
 /// closest to the jump) is the field's turning, and the index of a vertex is its angle defect
-/// minus the turning around it, in quarter turns. Nothing is repaired or cancelled.
+/// minus the turning around it, in quarter turns (on the boundary with the boundary edges
+/// snapped to their nearest axes, as in `compute_matchings_and_cones()`). Nothing is repaired
+/// or cancelled.
 /// \param tm the mesh
 /// \param face_angle the field's angle per face (as `compute_cross_field()` writes it)
 /// \param matching the period jump of every edge (0..3, as `compute_matchings_and_cones()` writes it)
@@ -704,10 +714,12 @@ Error_code compute_cone_indices(const TriangleMesh& tm, FaceAngleMap face_angle,
   }
   Cross_field_statistics st;
   bool realizable = true;
+  std::vector<double> angle_of(idx.face_list.size(), 0.);  // (for the boundary edges' snapping)
+  for(std::size_t fi = 0; fi < idx.face_list.size(); ++fi) angle_of[fi] = get(face_angle, idx.face_list[fi]);
   for(auto v : vertices(tm))
   {
     double real_index = 0.;
-    internal::real_vertex_index(tm, idx, geo, eps, v, real_index);
+    internal::real_vertex_index(tm, idx, geo, eps, v, real_index, &angle_of);
     const int index = int(std::lround(real_index));
     const bool on_border = static_cast<bool>(is_border(v, tm));
     double& residual = on_border ? st.max_boundary_index_residual : st.max_index_residual;
@@ -1027,7 +1039,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
     for(std::size_t vi = 0; vi < nv; ++vi)
     {
       double real_index = 0.;
-      if(internal::real_vertex_index(tm, idx, geo, eps, idx.vertex_list[vi], real_index))
+      if(internal::real_vertex_index(tm, idx, geo, eps, idx.vertex_list[vi], real_index, &angle))
         out[vi] = int(std::lround(real_index));
       else
         out[vi] = fallback[vi];

@@ -105,9 +105,10 @@ inline bool solve_connection_constraints(const std::vector<Connection_constraint
 /// aligned with it (with the longest one if several, as in `compute_cross_field()`), and the
 /// index of a boundary vertex is the one `compute_matchings_and_cones()` defines from the
 /// boundary turning `pi - angle sum`. A boundary vertex whose only face has two boundary edges
-/// has no freedom: its index must be the rounded one, `round((pi - angle) / (pi/2))`; so does, in
-/// part, its neighbour along the shorter of these edges, whose index then has a residual (the
-/// indices sum to `4 chi` minus the sum of these residuals, 0 in practice). Without
+/// has no freedom: its index must be the rounded one, `round((pi - angle) / (pi/2))` (the corner
+/// of its longest edge's axis and the axis nearest to the other); so does, in part, its
+/// neighbour along the shorter of these edges, whose fractional index the snapping of that edge
+/// makes an integer (see `compute_matchings_and_cones()`; the indices sum to `4 chi`). Without
 /// `align_to_boundary` the boundary vertices keep their prescribed indices exactly but the
 /// field makes an arbitrary (smoothest) angle with the boundary. The other options (features,
 /// curvature, power iterations) are not used: the field is not aligned with sharp edges.
