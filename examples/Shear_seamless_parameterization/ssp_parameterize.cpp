@@ -99,7 +99,10 @@ static void usage(std::ostream& out)
          "  --quads-png F    a picture of the quad mesh (PNG): its edges on the surface, each quad in\n"
          "                   the heat color of its worst |corner angle - 90| (0 to 20 degrees)\n"
          "  --quad-iterations N  Newton iterations on the rounded map with the integers fixed, the\n"
-         "                   energy of the run (default 30; 0 writes the rounded map as it is)\n";
+         "                   energy of the run (default 30; 0 writes the rounded map as it is)\n"
+         "  --quad-relaxation N  rounds moving the vertices of quads with a folded corner (scaled\n"
+         "                   Jacobian <= 0, at cones of index +1) on the surface (default 10; 0 keeps\n"
+         "                   every quad vertex at its integer point of the map)\n";
 }
 
 // The energies of --energy: option value, table label, regularizer.
@@ -281,6 +284,7 @@ struct Program
       else if(a == "--quad-size") quad_options.quad_size = ssp_cli::parse_double(a, args.value(), 1e-300, 1e300);
       else if(a == "--quads-target") quad_options.target_quads = std::size_t(ssp_cli::parse_integer(a, args.value(), 1, 100000000));
       else if(a == "--quad-iterations") quad_options.optimization.max_iterations = int(ssp_cli::parse_integer(a, args.value(), 0, 100000));
+      else if(a == "--quad-relaxation") quad_options.relaxation.max_rounds = int(ssp_cli::parse_integer(a, args.value(), 0, 100000));
       else args.take_input(input);
     }
     if(curvature_weight > 0. && field != "curvature")
@@ -371,7 +375,11 @@ struct Program
         << ", \"genus\": " << q.extraction.genus << ", \"closed\": " << (q.extraction.closed ? "true" : "false")
         << ", \"reoptimization_iterations\": " << q.grid.optimization.iterations << ", \"reoptimization_kept\": "
         << (q.grid.optimization.kept ? "true" : "false") << ", \"energy_rounded\": " << json_number(q.grid.optimization.initial_energy)
-        << ", \"energy_reoptimized\": " << json_number(q.grid.optimization.final_energy) << ", \"seconds\": "
+        << ", \"energy_reoptimized\": " << json_number(q.grid.optimization.final_energy)
+        << ", \"relaxation\": {\"folded_corners_before\": " << q.grid.relaxation.folded_corners_before
+        << ", \"folded_corners_after\": " << q.grid.relaxation.folded_corners_after << ", \"moved_vertices\": "
+        << q.grid.relaxation.moved_vertices << ", \"rounds\": " << q.grid.relaxation.rounds << ", \"seconds\": "
+        << json_number(q.grid.relaxation.seconds) << "}, \"seconds\": "
         << json_number(q.grid.seconds) << ", \"quality\": " << (q.extraction.quads > 0 ? q.quality.to_json() : std::string("null")) << "}";
     }
     else

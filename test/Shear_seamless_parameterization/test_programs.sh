@@ -597,6 +597,17 @@ PY
   "$P" "$DEMO/holes.off" --quiet --quads qh.obj > outh.txt || fail "--quads on holes.off failed: $(cat outh.txt)"
   grep -q '^quads .* genus 0, manifold' outh.txt || fail "no open quad mesh: $(cat outh.txt)"
   [ -s qh.obj ] || fail "holes.off: no quad mesh written"
+  # holes.off's quads at a +1 cone fold (a corner of scaled Jacobian <= 0): the relaxation moves
+  # their vertices on the surface (--quad-relaxation, default 10 rounds), 0 keeps them
+  "$P" "$DEMO/holes.off" --quiet --quads qh0.obj --quad-relaxation 0 --json qh0.json > outh0.txt || fail "--quad-relaxation 0 failed"
+  "$P" "$DEMO/holes.off" --quiet --quads qh1.obj --json qh1.json > outh1.txt || fail "--quads holes.off --json failed"
+  [ "$(json qh0.json "j['quads']['quality']['non_positive_corners'] > 0 and j['quads']['relaxation']['moved_vertices'] == 0")" = True ] ||
+    fail "--quad-relaxation 0: $(json qh0.json "j['quads']['relaxation']")"
+  [ "$(json qh1.json "j['quads']['quality']['non_positive_corners'] == 0 == j['quads']['relaxation']['folded_corners_after'] and j['quads']['relaxation']['moved_vertices'] > 0 and j['quads']['relaxation']['folded_corners_before'] == $(json qh0.json "j['quads']['quality']['non_positive_corners']")")" = True ] ||
+    fail "the relaxation did not unfold holes.off's quads: $(json qh1.json "j['quads']['relaxation']")"
+  grep -q '^relaxed     [1-9][0-9]* quad vertices moved on the surface: folded corners [1-9][0-9]* -> 0' outh1.txt || fail "no relaxed line: $(cat outh1.txt)"
+  cmp -s qh0.obj qh1.obj && fail "--quad-relaxation 0 wrote the relaxed quads"
+  refused "$P" "$DEMO/holes.off" --quads q3.obj --quad-relaxation -1
   # the rounded map is re-optimized with the integers fixed (--quad-iterations, default 30), with
   # the run's energy (--shear-weight, --energy): its energy line says so
   grep -q '^integers    fixed [0-9]* unknowns; energy [0-9.]* -> [0-9.]* in [1-9][0-9]* Newton iterations, ' out.txt ||

@@ -449,7 +449,9 @@ void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c,
   EXPECT_TRUE(q.closed == CGAL::is_closed(m));
   expect_valences_at_cones(m, q, tag);
   c.quality = SSP::quad_quality(c.quads);
-  if(corners_positive) EXPECT_EQ(c.quality.non_positive_corners, 0u) << tag;
+  // (corners_positive is about the extraction alone: the quads written are relaxed)
+  EXPECT_EQ(c.quality.non_positive_corners, 0u) << tag;
+  EXPECT_EQ(c.grid.relaxation.folded_corners_after, 0u) << tag;
   std::cout << tag << ": " << pr.field.cones << " cones, h " << c.grid.quad_size << ", " << q.quads << " quads, "
             << q.irregular_vertices.size() << " irregular, genus " << q.genus << ", parameterize "
             << c.parameterize_seconds << " s, quantize+extract " << c.grid.seconds << " s (extract " << q.seconds
@@ -518,11 +520,93 @@ TEST(QuadPipeline, DemoElephantClosedGenusThree)
   Mesh m;
   read_demo("elephant.off", m);
   Chain c;
-  // corners: without a re-optimization after the rounding a few quads are not convex on the surface
+  // corners: a few quads of the extraction are not convex on the surface (at +1 cones); the
+  // relaxation unfolds them (run_chain checks the quads written)
   run_chain(m, 10., 1000, c, "elephant iso+shear", false);
   EXPECT_EQ(c.extraction.genus, 3);
   EXPECT_TRUE(c.extraction.closed);
   EXPECT_EQ(c.grid.cones, 102u);
+}
+
+// Integer_grid_options::relaxation (relax_folded_quads()): on CGAL's holes.off with the options
+// for quads, a quad at a cone of index +1 folds (its corner's scaled Jacobian <= 0: the
+// optimized map's first ring around the cone is uneven, one 90-degree sector of UV covers most
+// of the surface angle). The relaxation moves a few vertices (the cone's among them) onto the
+// surface where that unfolds them; 0 rounds keep the extraction's points. Checked: no folded
+// corner after, the same mesh (counts, faces), every moved vertex on the input surface and
+// within a quad edge of where it was traced, the boundary vertices and those on sharp edges
+// unmoved.
+TEST(QuadPipeline, RelaxationUnfoldsTheQuadsAtCones)
+{
+  Mesh m;
+  read_demo("holes.off", m);
+  SSP::Integer_grid_options go;
+  const SSP::Parameterization_options options = SSP::parameterization_options_for_quads(m, go);
+  UV_map uv = corner_uv(m);
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  SSP::Integer_grid_options off = go;
+  off.relaxation.max_rounds = 0;
+  Mesh q0, q1;
+  SSP::Quad_extraction_report x0, x1;
+  const SSP::Integer_grid_report g0 = SSP::quad_mesh_from_seamless_map(m, uv, q0, off, &x0);
+  const SSP::Integer_grid_report g1 = SSP::quad_mesh_from_seamless_map(m, uv, q1, go, &x1);
+  ASSERT_TRUE(g0.ok) << g0.message;
+  ASSERT_TRUE(g1.ok) << g1.message;
+  const SSP::Quad_quality_statistics s0 = SSP::quad_quality(q0), s1 = SSP::quad_quality(q1);
+  std::cout << "holes.off: folded corners " << s0.non_positive_corners << " -> " << s1.non_positive_corners << ", "
+            << g1.relaxation.moved_vertices << " vertices moved in " << g1.relaxation.rounds << " rounds; min scaled Jacobian "
+            << s0.min_scaled_jacobian << " -> " << s1.min_scaled_jacobian << std::endl;
+  EXPECT_GT(s0.non_positive_corners, 0u);
+  EXPECT_EQ(g0.relaxation.moved_vertices, 0u);
+  EXPECT_EQ(g0.relaxation.folded_corners_before, s0.non_positive_corners);
+  EXPECT_EQ(g1.relaxation.folded_corners_before, s0.non_positive_corners);
+  EXPECT_EQ(g1.relaxation.folded_corners_after, 0u);
+  EXPECT_EQ(s1.non_positive_corners, 0u);
+  EXPECT_GT(s1.min_scaled_jacobian, 0.);
+  EXPECT_GT(g1.relaxation.moved_vertices, 0u);
+  // the same mesh, only points moved
+  ASSERT_EQ(q1.number_of_vertices(), q0.number_of_vertices());
+  ASSERT_EQ(q1.number_of_faces(), q0.number_of_faces());
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(q1));
+  for(auto f : q0.faces())
+  {
+    std::vector<std::size_t> a, b;
+    for(auto v : CGAL::vertices_around_face(q0.halfedge(f), q0)) a.push_back(std::size_t(v));
+    for(auto v : CGAL::vertices_around_face(q1.halfedge(f), q1)) b.push_back(std::size_t(v));
+    EXPECT_EQ(a, b);
+  }
+  // moved vertices are on the surface, near where they were; boundary and sharp ones stay
+  const auto sharp = m.property_map<Mesh::Edge_index, bool>("e:sharp");
+  ASSERT_TRUE(sharp.second);
+  std::vector<Mesh::Edge_index> elist(m.edges().begin(), m.edges().end());
+  std::size_t moved = 0, cones_moved = 0;
+  for(auto v : q1.vertices())
+  {
+    const std::size_t i = std::size_t(v);
+    const double d = std::sqrt(CGAL::squared_distance(q0.point(v), q1.point(v)));
+    if(d == 0.) continue;
+    ++moved;
+    EXPECT_FALSE(x1.on_boundary[i]) << "quad vertex " << i;
+    if(x1.input_edge[i] >= 0) EXPECT_FALSE(sharp.first[elist[std::size_t(x1.input_edge[i])]]) << "quad vertex " << i;
+    if(x1.input_vertex[i] >= 0) ++cones_moved;
+    double mean = 0.;
+    std::size_t k = 0;
+    for(auto w : CGAL::vertices_around_target(q0.halfedge(v), q0)) { mean += std::sqrt(CGAL::squared_distance(q0.point(v), q0.point(w))); ++k; }
+    EXPECT_LE(d, mean / double(k) * (1. + 1e-12)) << "quad vertex " << i;
+    double nearest = 1e300;
+    for(auto f : m.faces())
+    {
+      const auto h = m.halfedge(f);
+      const Kernel::Triangle_3 t(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+      nearest = (std::min)(nearest, CGAL::squared_distance(q1.point(v), t));
+    }
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
+    EXPECT_LT(std::sqrt(nearest), 1e-9 * diagonal) << "quad vertex " << i << " is off the surface";
+  }
+  EXPECT_EQ(moved, g1.relaxation.moved_vertices);
+  EXPECT_GT(cones_moved, 0u);  // the fold is at the cone: its quad vertex moves
 }
 
 // Parameterization_options::max_cone_index on a spindle whose tips have angle sums near pi/2

@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_optimization.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
+#include <CGAL/Shear_seamless_parameterization/Quad_relaxation.h>
 #include <CGAL/Shear_seamless_parameterization/Seamless_space.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -121,6 +122,10 @@ struct Integer_grid_options
   /// foldover-free Newton: `reoptimize_integer_grid_map()`); `optimization.max_iterations = 0`
   /// writes the rounded map as it is
   Integer_grid_optimization_options optimization;
+  /// the relaxation of the quads with a folded corner after the extraction
+  /// (`relax_folded_quads()`, by `quad_mesh_from_seamless_map()`); `relaxation.max_rounds = 0`
+  /// keeps every quad vertex at its integer point of the map
+  Quad_relaxation_options relaxation;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationQuads
@@ -152,6 +157,7 @@ struct Integer_grid_report
   int homotopy_steps = 0;          ///< steps of the homotopy of the last quantization (`Integer_grid_options::max_homotopy_steps`)
   bool continued = false;          ///< whether the map written came from the homotopy (it flipped after the stiffening)
   Integer_grid_optimization_report optimization;  ///< the re-optimization with the integers fixed
+  Quad_relaxation_report relaxation;  ///< the relaxation of the folded quads (by `quad_mesh_from_seamless_map()`)
   double seconds = 0.;             ///< run time
 };
 
@@ -1903,7 +1909,9 @@ Integer_grid_report compute_integer_grid_map(const TriangleMesh& tm, const Seaml
 /// from the property maps the pipeline leaves on the mesh (`"e:on_seam"`, `"f:frame_angle"`,
 /// `"e:matching"`), runs `compute_integer_grid_map()` and `extract_quads()` on each map it
 /// writes: a map whose cells do not make a polygon mesh is replaced by the rounded map (if it
-/// was re-optimized) and then retried on a finer grid, as a map that flips is.
+/// was re-optimized) and then retried on a finer grid, as a map that flips is. The quads of
+/// the valid map with a folded corner are then relaxed (`relax_folded_quads()`, with the
+/// `"e:sharp"` edges kept, `Integer_grid_options::relaxation`, `Integer_grid_report::relaxation`).
 /// \tparam SurfaceMesh a `CGAL::Surface_mesh` over a Cartesian kernel with `double` coordinates
 /// \tparam CornerUVMap a `ReadablePropertyMap` from halfedges to a 2D point: the seamless map
 /// \tparam Point_3 the point type of the quad mesh
@@ -1945,6 +1953,15 @@ Integer_grid_report quad_mesh_from_seamless_map(const SurfaceMesh& tm, CornerUVM
       });
     }
   }
+  if(r.ok && qr.ok())
+  {
+    // folded corners at cones of index +1 (see relax_folded_quads()); the feature curves stay
+    const auto sharp = tm.template property_map<edge_descriptor, bool>("e:sharp");
+    if(sharp.second)
+      r.relaxation = relax_folded_quads(tm, sharp.first, quads, qr, options.relaxation);
+    else
+      r.relaxation = relax_folded_quads(tm, CGAL::Constant_property_map<edge_descriptor, bool>(false), quads, qr, options.relaxation);
+  }
   if(!r.message.empty() && qr.ok() && qr.vertices == 0)
   {
     qr.status = Quad_extraction_status::Trace_failed;
@@ -1978,6 +1995,10 @@ struct Quad_mesh_output
         << (grid.optimization.kept ? "" : " (not kept: the rounded map is written)") << ", " << grid.optimization.seconds << " s\n";
     else
       s << "integers    the rounded map, not re-optimized\n";
+    if(grid.relaxation.folded_corners_before > 0)
+      s << "relaxed     " << grid.relaxation.moved_vertices << " quad vertices moved on the surface: folded corners "
+        << grid.relaxation.folded_corners_before << " -> " << grid.relaxation.folded_corners_after << " (" << grid.relaxation.rounds
+        << " rounds, " << grid.relaxation.seconds << " s)\n";
     if(extraction.quads > 0 && extraction.ok())
       s << "quality     mean |angle - 90| " << quality.mean_angle_deviation << " deg, within 10 deg "
         << quality.fraction_within_10_degrees << ", scaled Jacobian mean " << quality.mean_scaled_jacobian << " min "

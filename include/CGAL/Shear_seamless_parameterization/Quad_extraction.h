@@ -80,6 +80,8 @@ struct Quad_extraction_report
   std::vector<int> valence;                   ///< per quad vertex, its number of edges
   std::vector<bool> on_boundary;              ///< per quad vertex, whether it is on the boundary
   std::vector<long> input_vertex;             ///< per quad vertex, the index (in `vertices(tm)` order) of the input vertex it is at, or -1
+  std::vector<long> input_edge;               ///< per quad vertex, the index (in `edges(tm)` order) of the input edge it is inside, or -1
+  std::vector<long> input_face;               ///< per quad vertex, the index (in `faces(tm)` order) of an input face that contains it
   std::vector<std::pair<std::size_t, int>> irregular_vertices;  ///< (quad vertex, valence) for interior vertices of valence != 4 and boundary vertices of valence != 3
   double seconds = 0.;                        ///< run time
   /// whether `status` is `Ok`
@@ -725,6 +727,8 @@ private:
       report.valence.push_back(int(g.ports.size()));
       report.on_boundary.push_back(g.boundary);
       report.input_vertex.push_back(g.kind == 0 ? long(g.elem) : -1);
+      report.input_edge.push_back(g.kind == 1 ? long(g.elem) : -1);
+      report.input_face.push_back(long(g.face));
       report.edges += g.ports.size();
     }
     report.edges /= 2;

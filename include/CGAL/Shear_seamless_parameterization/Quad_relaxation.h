@@ -1,0 +1,231 @@
+// Copyright (c) 2026 The Shear_seamless_parameterization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Shear_seamless_parameterization team
+
+#ifndef CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_QUAD_RELAXATION_H
+#define CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_QUAD_RELAXATION_H
+
+#include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
+#include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Shear_seamless_parameterization {
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// Options of `relax_folded_quads()`.
+struct Quad_relaxation_options
+{
+  /// rounds over the vertices of the folded quads and their neighbours; 0 switches the
+  /// relaxation off (the quad vertices stay the integer points of the map)
+  int max_rounds = 10;
+};
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// What `relax_folded_quads()` did.
+struct Quad_relaxation_report
+{
+  std::size_t folded_corners_before = 0;  ///< corners with a scaled Jacobian <= 0 before
+  std::size_t folded_corners_after = 0;   ///< and after
+  std::size_t moved_vertices = 0;         ///< distinct quad vertices moved
+  std::size_t moves = 0;                  ///< moves accepted
+  int rounds = 0;                         ///< rounds run
+  double seconds = 0.;                    ///< run time
+};
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// moves the vertices of the quads with a folded corner (scaled Jacobian <= 0, see
+/// `polygon_quality()`) and of their neighbours, one at a time, to the point of the input surface
+/// closest to the mean of its quad neighbours, where that makes its quads better: fewer folded
+/// corners, or as many and a larger smallest scaled Jacobian. Such corners sit at cones of index
+/// +1 (valence 3) where the optimized map's first ring is uneven: one 90-degree sector of the
+/// cone's UV angle covers up to 200 degrees of surface at quads of about the ring's size, and
+/// its quad folds along a diagonal; the cone's own quad vertex must move (moving only its
+/// neighbours fixed none of torus.obj's, holes.off's and mannequin-devil.off's folds). Never
+/// moved: quad vertices on the boundary, inside sharp edges and at input vertices of a sharp
+/// edge (the feature curves stay where they are). A move is refused if the closest point is on
+/// a face whose normal makes more than 90 degrees with the sum of the (Newell) normals of the
+/// vertex's quads after the move (the other side of a thin part) or if it is farther than the
+/// mean length of the vertex's quad edges (the normal of the face the vertex was on is no
+/// guard: mannequin-devil.off's folded quads wrap thin spikes, and their vertices move across
+/// the tip). The mesh stays a valid polygon mesh (only
+/// points change) and every moved vertex is on the input surface; it is then no longer the
+/// integer point of the map it was traced at (a cone's quad vertex no longer at the cone's
+/// vertex; `extraction` still says where it was traced).
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+/// \tparam EdgeIsSharpMap a `ReadablePropertyMap` from edges of `TriangleMesh` to `bool`
+/// \tparam Point_3 the point type of the quad mesh (that of `tm`)
+/// \param tm the input mesh the quads were extracted from
+/// \param sharp the sharp (feature) edges of `tm`
+/// \param quads the quad mesh (`extract_quads()`' output), whose points are changed
+/// \param extraction the report of that extraction (where each quad vertex is on `tm`)
+/// \param options the number of rounds
+template <class TriangleMesh, class EdgeIsSharpMap, class Point_3>
+Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap sharp, CGAL::Surface_mesh<Point_3>& quads,
+                                          const Quad_extraction_report& extraction,
+                                          const Quad_relaxation_options& options = Quad_relaxation_options())
+{
+  typedef CGAL::Surface_mesh<Point_3> Quads;
+  typedef typename Quads::Vertex_index Qv;
+  typedef typename Quads::Face_index Qf;
+  typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
+  typedef typename K::Vector_3 Vector_3;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  Quad_relaxation_report r;
+  auto folded_corners = [&](Qf f) {
+    std::vector<Point_3> p;
+    for(Qv v : CGAL::vertices_around_face(quads.halfedge(f), quads)) p.push_back(quads.point(v));
+    const Quad_cell_quality q = polygon_quality(p);
+    std::size_t n = 0;
+    for(double sj : q.corner_scaled_jacobians) n += !(sj > 0.);
+    return std::make_pair(n, q.min_scaled_jacobian);
+  };
+  std::vector<Qf> folded;
+  for(Qf f : quads.faces())
+  {
+    const std::size_t n = folded_corners(f).first;
+    r.folded_corners_before += n;
+    if(n > 0) folded.push_back(f);
+  }
+  r.folded_corners_after = r.folded_corners_before;
+  const std::size_t nq = quads.number_of_vertices();
+  if(options.max_rounds <= 0 || folded.empty() || extraction.input_vertex.size() != nq ||
+     extraction.input_edge.size() != nq || extraction.on_boundary.size() != nq)
+  {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+  std::vector<typename boost::graph_traits<TriangleMesh>::edge_descriptor> elist(edges(tm).begin(), edges(tm).end());
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vlist(vertices(tm).begin(), vertices(tm).end());
+  const auto vpm = get(CGAL::vertex_point, tm);
+  auto normal_of = [&](face_descriptor f) {
+    const auto h = halfedge(f, tm);
+    const Point_3 a = get(vpm, source(h, tm)), b = get(vpm, target(h, tm)), c = get(vpm, target(next(h, tm), tm));
+    return CGAL::cross_product(b - a, c - a);
+  };
+  auto newell = [&](Qf f) {
+    double n[3] = {0, 0, 0};
+    for(auto h : CGAL::halfedges_around_face(quads.halfedge(f), quads))
+    {
+      const Point_3 a = quads.point(quads.source(h)), b = quads.point(quads.target(h));
+      n[0] += (a.y() - b.y()) * (a.z() + b.z());
+      n[1] += (a.z() - b.z()) * (a.x() + b.x());
+      n[2] += (a.x() - b.x()) * (a.y() + b.y());
+    }
+    return Vector_3(n[0], n[1], n[2]);
+  };
+  std::vector<char> movable(nq, 0);
+  for(std::size_t i = 0; i < nq; ++i)
+  {
+    if(extraction.on_boundary[i]) continue;
+    if(extraction.input_edge[i] >= 0 && get(sharp, elist[std::size_t(extraction.input_edge[i])])) continue;
+    if(extraction.input_vertex[i] >= 0)
+    {
+      // a corner of a feature curve stays (a cone is moved: its fold is at it)
+      const auto w = vlist[std::size_t(extraction.input_vertex[i])];
+      if(is_border(w, tm)) continue;
+      bool on_feature = false;
+      for(auto h : CGAL::halfedges_around_target(w, tm)) on_feature = on_feature || get(sharp, edge(h, tm));
+      if(on_feature) continue;
+    }
+    movable[i] = 1;
+  }
+  Tree tree(faces(tm).first, faces(tm).second, tm);
+  tree.accelerate_distance_queries();
+  // the quality of the quads around v: (folded corners, smallest scaled Jacobian)
+  auto around = [&](Qv v) {
+    std::size_t n = 0;
+    double lo = (std::numeric_limits<double>::max)();
+    for(Qf f : CGAL::faces_around_target(quads.halfedge(v), quads))
+    {
+      if(f == Quads::null_face()) continue;
+      const auto q = folded_corners(f);
+      n += q.first;
+      lo = (std::min)(lo, q.second);
+    }
+    return std::make_pair(n, lo);
+  };
+  std::vector<char> moved(nq, 0);
+  for(int round = 0; round < options.max_rounds && !folded.empty(); ++round)
+  {
+    r.rounds = round + 1;
+    std::set<std::size_t> candidates;  // (sorted: the result does not depend on the face order)
+    for(Qf f : folded)
+      for(Qv v : CGAL::vertices_around_face(quads.halfedge(f), quads))
+      {
+        candidates.insert(std::size_t(v));
+        for(Qv w : CGAL::vertices_around_target(quads.halfedge(v), quads)) candidates.insert(std::size_t(w));
+      }
+    std::size_t accepted = 0;
+    for(std::size_t i : candidates)
+    {
+      if(!movable[i]) continue;
+      const Qv v(static_cast<typename Quads::size_type>(i));
+      Vector_3 sum(0, 0, 0);
+      double length = 0.;
+      std::size_t k = 0;
+      for(Qv w : CGAL::vertices_around_target(quads.halfedge(v), quads))
+      {
+        sum = sum + (quads.point(w) - CGAL::ORIGIN);
+        length += std::sqrt(CGAL::squared_distance(quads.point(w), quads.point(v)));
+        ++k;
+      }
+      if(k == 0) continue;
+      const Point_3 mean = CGAL::ORIGIN + sum / double(k);
+      const auto hit = tree.closest_point_and_primitive(mean);
+      const Point_3 target = hit.first;
+      if(!(CGAL::squared_distance(target, quads.point(v)) <= (length / double(k)) * (length / double(k)))) continue;
+      const Point_3 old = quads.point(v);
+      const auto before = around(v);
+      quads.point(v) = target;
+      const auto after = around(v);
+      // the surface there faces the way the quads around it do (not the other side of a thin part)
+      const Vector_3 surface_normal = normal_of(hit.second);
+      Vector_3 quads_normal(0, 0, 0);
+      for(Qf f : CGAL::faces_around_target(quads.halfedge(v), quads))
+        if(f != Quads::null_face()) quads_normal = quads_normal + newell(f);
+      if(quads_normal * surface_normal > 0. && (after.first < before.first || (after.first == before.first && after.second > before.second)))
+      {
+        ++accepted;
+        ++r.moves;
+        if(!moved[i]) { moved[i] = 1; ++r.moved_vertices; }
+      }
+      else
+        quads.point(v) = old;
+    }
+    folded.clear();
+    r.folded_corners_after = 0;
+    for(Qf f : quads.faces())
+    {
+      const std::size_t n = folded_corners(f).first;
+      r.folded_corners_after += n;
+      if(n > 0) folded.push_back(f);
+    }
+    if(accepted == 0) break;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+} // namespace Shear_seamless_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SHEAR_SEAMLESS_PARAMETERIZATION_QUAD_RELAXATION_H
