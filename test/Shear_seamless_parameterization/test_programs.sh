@@ -607,7 +607,6 @@ PY
     fail "the relaxation did not unfold holes.off's quads: $(json qh1.json "j['quads']['relaxation']")"
   grep -q '^relaxed     [1-9][0-9]* quad vertices moved on the surface: folded corners [1-9][0-9]* -> 0' outh1.txt || fail "no relaxed line: $(cat outh1.txt)"
   cmp -s qh0.obj qh1.obj && fail "--quad-relaxation 0 wrote the relaxed quads"
-  refused "$P" "$DEMO/holes.off" --quads q3.obj --quad-relaxation -1
   # the rounded map is re-optimized with the integers fixed (--quad-iterations, default 30), with
   # the run's energy (--shear-weight, --energy): its energy line says so
   grep -q '^integers    fixed [0-9]* unknowns; energy [0-9.]* -> [0-9.]* in [1-9][0-9]* Newton iterations, ' out.txt ||
@@ -623,6 +622,7 @@ PY
     "$(start_energy out.txt)" "$(start_energy out6.txt)" "$(start_energy out7.txt)" ||
     fail "the re-optimization's energy ignores --shear-weight or --energy: $(start_energy out.txt) $(start_energy out6.txt) $(start_energy out7.txt)"
   refused "$P" "$E8" --quads q3.obj --quad-iterations -1
+  refused "$P" "$E8" --quads q3.obj --quad-relaxation -1
   refused "$P" "$E8" --quads-png q3.png
   refused "$P" "$E8" --quads q3.obj --quad-size 0
   refused "$P" "$E8" --quads q3.obj --quads-target x
