@@ -372,6 +372,7 @@ struct Program
         << ", \"rounding_moves\": " << q.grid.rounding_moves
         << ", \"flipped_faces\": " << q.grid.flipped_faces << ", \"quads\": " << q.extraction.quads << ", \"vertices\": "
         << q.extraction.vertices << ", \"irregular_vertices\": " << q.extraction.irregular_vertices.size()
+        << ", \"valences_off_cones\": " << q.grid.valences_off_cones
         << ", \"genus\": " << q.extraction.genus << ", \"closed\": " << (q.extraction.closed ? "true" : "false")
         << ", \"reoptimization_iterations\": " << q.grid.optimization.iterations << ", \"reoptimization_kept\": "
         << (q.grid.optimization.kept ? "true" : "false") << ", \"energy_rounded\": " << json_number(q.grid.optimization.initial_energy)

@@ -11,6 +11,7 @@
 #include <CGAL/Shear_seamless_parameterization/Integer_grid_map.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_extraction.h>
 #include <CGAL/Shear_seamless_parameterization/Quad_quality.h>
+#include <CGAL/Shear_seamless_parameterization/Quad_relaxation.h>
 #include <CGAL/Shear_seamless_parameterization/parameterize.h>
 
 #include "generated_meshes.h"
@@ -202,6 +203,27 @@ TEST(QuadExtraction, CubeEightValenceThreeCones)
     EXPECT_EQ(r.seam_edges, std::size_t(12 * n));
     ASSERT_EQ(r.irregular_vertices.size(), 8u);
     for(const auto& iv : r.irregular_vertices) EXPECT_EQ(iv.second, 3);
+    // count_valences_off_cones(): 0 with the cube's 8 corners of index +1; a corner said to
+    // be no cone, and an ordinary vertex said to be one, are 2 off
+    auto cone = m.add_property_map<vertex_descriptor, int>("v:test_cone", 0).first;
+    std::vector<vertex_descriptor> corners, others;
+    for(vertex_descriptor v : m.vertices())
+    {
+      const Point_3 p = m.point(v);
+      const bool corner = std::abs(std::abs(p.x()) - 1) < 1e-12 && std::abs(std::abs(p.y()) - 1) < 1e-12 && std::abs(std::abs(p.z()) - 1) < 1e-12;
+      (corner ? corners : others).push_back(v);
+      cone[v] = corner ? 1 : 0;
+    }
+    ASSERT_EQ(corners.size(), 8u);
+    EXPECT_EQ(SSP::count_valences_off_cones(m, cone, r), 0u);
+    cone[corners[0]] = 0;
+    EXPECT_EQ(SSP::count_valences_off_cones(m, cone, r), 1u);
+    std::size_t quad_vertex_others = 0;  // an ordinary input vertex that is a quad vertex (s >= n)
+    for(vertex_descriptor v : others)
+      for(std::size_t i = 0; i < r.vertices && quad_vertex_others == 0; ++i)
+        if(r.input_vertex[i] == long(v)) { cone[v] = -1; quad_vertex_others = 1; }
+    EXPECT_EQ(SSP::count_valences_off_cones(m, cone, r), 1u + quad_vertex_others);
+    m.remove_property_map(cone);
     // the cells are the s x s squares of each face: scaled Jacobian 1, edge length 2 / s
     const SSP::Quad_quality_statistics q = SSP::quad_quality(quads);
     EXPECT_NEAR(q.min_scaled_jacobian, 1., 1e-9);
@@ -448,6 +470,7 @@ void run_chain(Mesh& m, double shear_weight, std::size_t target_quads, Chain& c,
   EXPECT_TRUE(q.manifold);
   EXPECT_TRUE(q.closed == CGAL::is_closed(m));
   expect_valences_at_cones(m, q, tag);
+  EXPECT_EQ(c.grid.valences_off_cones, 0u) << tag;
   c.quality = SSP::quad_quality(c.quads);
   // (corners_positive is about the extraction alone: the quads written are relaxed)
   EXPECT_EQ(c.quality.non_positive_corners, 0u) << tag;
@@ -607,6 +630,27 @@ TEST(QuadPipeline, RelaxationUnfoldsTheQuadsAtCones)
   }
   EXPECT_EQ(moved, g1.relaxation.moved_vertices);
   EXPECT_GT(cones_moved, 0u);  // the fold is at the cone: its quad vertex moves
+  EXPECT_GE(g1.relaxation.moves, g1.relaxation.moved_vertices);
+  EXPECT_GE(g1.relaxation.rounds, 1);
+  // with every input edge sharp only the quad vertices inside faces may move: the cone's
+  // stays, and holes.off's fold with it (the vertices that move are all inside faces)
+  Mesh q2 = q0;
+  const auto all_sharp = CGAL::Constant_property_map<Mesh::Edge_index, bool>(true);
+  const SSP::Quad_relaxation_report r2 = SSP::relax_folded_quads(m, all_sharp, q2, x0);
+  EXPECT_EQ(r2.folded_corners_before, s0.non_positive_corners);
+  EXPECT_GT(r2.folded_corners_after, 0u);
+  for(auto v : q2.vertices())
+    if(q2.point(v) != q0.point(v))
+    {
+      EXPECT_LT(x0.input_vertex[std::size_t(v)], 0);
+      EXPECT_LT(x0.input_edge[std::size_t(v)], 0);
+    }
+  // one round at most (Quad_relaxation_options::max_rounds)
+  Mesh q3 = q0;
+  SSP::Quad_relaxation_options one;
+  one.max_rounds = 1;
+  const SSP::Quad_relaxation_report r3 = SSP::relax_folded_quads(m, sharp.first, q3, x0, one);
+  EXPECT_EQ(r3.rounds, 1);
 }
 
 // Parameterization_options::max_cone_index on a spindle whose tips have angle sums near pi/2
@@ -812,6 +856,7 @@ TEST(QuadPipeline, BoundaryIsoLinesAtEarsAndNextToFeatureEdges)
   const std::size_t boundary_cones = expect_valences_at_cones(m, qr, "mech-holes-shark");
   EXPECT_GT(boundary_cones, 0u);
   EXPECT_EQ(pr.field.cones, qr.irregular_vertices.size());
+  EXPECT_EQ(g.valences_off_cones, 0u);
   std::size_t loops = 0;
   for(auto h : quads.halfedges())
     if(quads.is_border(h) && h == *std::min_element(CGAL::halfedges_around_face(h, quads).begin(),

@@ -106,15 +106,17 @@ inline bool solve_connection_constraints(const std::vector<Connection_constraint
 /// index of a boundary vertex is the one `compute_matchings_and_cones()` defines from the
 /// boundary turning `pi - angle sum`. A boundary vertex whose only face has two boundary edges
 /// has no freedom: its index must be the rounded one, `round((pi - angle) / (pi/2))` (the corner
-/// of its longest edge's axis and the axis nearest to the other); so does, in part, its
-/// neighbour along the shorter of these edges, whose fractional index the snapping of that edge
-/// makes an integer (see `compute_matchings_and_cones()`; the indices sum to `4 chi`). Without
+/// of its longest edge's axis and the axis nearest to the other; the ear keeps that cross also
+/// with `Cross_field_options::boundary_ear_corners`, so cones taken from a field computed with
+/// that option, index 1 at every ear, are refused at ears above 135 or below 45 degrees); so
+/// does, in part, its neighbour along the shorter of these edges, whose fractional index the
+/// snapping of that edge makes an integer in `compute_matchings_and_cones()`. Without
 /// `align_to_boundary` the boundary vertices keep their prescribed indices exactly but the
 /// field makes an arbitrary (smoothest) angle with the boundary. The other options (features,
 /// curvature, power iterations) are not used: the field is not aligned with sharp edges.
 ///
 /// Refused with `ERROR_INVALID_CONES` (and a sentence in `message`): indices that do not sum to
-/// `4 chi` (Poincaré-Hopf, with the boundary residuals above), an interior index `>= 4` or a
+/// `4 chi` (Poincaré-Hopf, less the rounding of the ears' fractional indices, 0 in practice), an interior index `>= 4` or a
 /// boundary index `>= 2` (a non-positive cone angle, which `compute_matchings_and_cones()`
 /// would repair), an index too large for the valence of its vertex (the field would have to
 /// turn by more than `pi/4` across an edge), the lone `+1`/`-1` pair of a closed torus (no

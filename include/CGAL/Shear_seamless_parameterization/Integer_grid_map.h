@@ -158,6 +158,9 @@ struct Integer_grid_report
   bool continued = false;          ///< whether the map written came from the homotopy (it flipped after the stiffening)
   Integer_grid_optimization_report optimization;  ///< the re-optimization with the integers fixed
   Quad_relaxation_report relaxation;  ///< the relaxation of the folded quads (by `quad_mesh_from_seamless_map()`)
+  /// quad vertices whose valence is not their cone's (`count_valences_off_cones()` with
+  /// `"v:cone_index"`, by `quad_mesh_from_seamless_map()`): 0 but where the map winds vertices
+  std::size_t valences_off_cones = 0;
   double seconds = 0.;             ///< run time
 };
 
@@ -1961,6 +1964,8 @@ Integer_grid_report quad_mesh_from_seamless_map(const SurfaceMesh& tm, CornerUVM
       r.relaxation = relax_folded_quads(tm, sharp.first, quads, qr, options.relaxation);
     else
       r.relaxation = relax_folded_quads(tm, CGAL::Constant_property_map<edge_descriptor, bool>(false), quads, qr, options.relaxation);
+    const auto cones = tm.template property_map<typename boost::graph_traits<SurfaceMesh>::vertex_descriptor, int>("v:cone_index");
+    if(cones.second) r.valences_off_cones = count_valences_off_cones(tm, cones.first, qr);
   }
   if(!r.message.empty() && qr.ok() && qr.vertices == 0)
   {
@@ -1989,6 +1994,8 @@ struct Quad_mesh_output
       << " quads, " << extraction.vertices << " vertices, " << extraction.irregular_vertices.size()
       << " irregular, genus " << extraction.genus << (extraction.closed ? ", closed" : "")
       << (extraction.manifold ? ", manifold" : "") << ", " << grid.seconds << " s\n";
+    if(grid.valences_off_cones > 0)
+      s << "quads       " << grid.valences_off_cones << " vertices with a valence other than their cone's (the map winds vertices)\n";
     if(grid.optimization.ran)
       s << "integers    fixed " << grid.optimization.fixed_unknowns << " unknowns; energy " << grid.optimization.initial_energy
         << " -> " << grid.optimization.final_energy << " in " << grid.optimization.iterations << " Newton iterations"

@@ -159,8 +159,8 @@ struct Map_field_report
   std::size_t cones = 0;                 ///< vertices with a non-zero index
   int index_sum = 0;                     ///< sum of the indices (4 chi on a closed mesh)
   double max_index_residual = 0.;        ///< distance of the interior vertices' indices to integers (round-off)
-  /// the same on the boundary: not an integer where the map's iso-lines are not aligned with the
-  /// boundary (the index is rounded)
+  /// the same on the boundary, where the boundary edges are snapped to the nearest axes of the
+  /// map's frames (as in `compute_matchings_and_cones()`): round-off too
   double max_boundary_index_residual = 0.;
   std::size_t faces_with_degenerate_uv = 0; ///< faces whose UV triangle has zero area (their angle is that of the nearest similarity, or 0)
 };
@@ -325,7 +325,7 @@ Error_code field_from_corner_uv(const TriangleMesh& tm, CornerUVMap corner_uv, E
   {
     const bool on_border = static_cast<bool>(is_border(v, tm));
     double real_index = 0.;
-    if(!internal::real_vertex_index(tm, idx, geo, eps, v, real_index))  // an isolated vertex
+    if(!internal::real_vertex_index(tm, idx, geo, eps, v, real_index, &beta))  // an isolated vertex
     {
       put(cone_index, v, 0);
       continue;

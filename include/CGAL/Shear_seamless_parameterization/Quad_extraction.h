@@ -81,7 +81,6 @@ struct Quad_extraction_report
   std::vector<bool> on_boundary;              ///< per quad vertex, whether it is on the boundary
   std::vector<long> input_vertex;             ///< per quad vertex, the index (in `vertices(tm)` order) of the input vertex it is at, or -1
   std::vector<long> input_edge;               ///< per quad vertex, the index (in `edges(tm)` order) of the input edge it is inside, or -1
-  std::vector<long> input_face;               ///< per quad vertex, the index (in `faces(tm)` order) of an input face that contains it
   std::vector<std::pair<std::size_t, int>> irregular_vertices;  ///< (quad vertex, valence) for interior vertices of valence != 4 and boundary vertices of valence != 3
   double seconds = 0.;                        ///< run time
   /// whether `status` is `Ok`
@@ -728,7 +727,6 @@ private:
       report.on_boundary.push_back(g.boundary);
       report.input_vertex.push_back(g.kind == 0 ? long(g.elem) : -1);
       report.input_edge.push_back(g.kind == 1 ? long(g.elem) : -1);
-      report.input_face.push_back(long(g.face));
       report.edges += g.ports.size();
     }
     report.edges /= 2;
@@ -866,6 +864,31 @@ Quad_extraction_report extract_quads(const TriangleMesh& tm, CornerUVMap uv, CGA
 {
   internal::Quad_extractor<TriangleMesh, CornerUVMap, Point_3> extractor(tm, uv, options);
   return extractor.run(quads);
+}
+
+/// \ingroup PkgShearSeamlessParameterizationQuads
+/// counts the quad vertices whose valence is not the one the cones ask for: at an input vertex
+/// `v` `4 - index(v)` inside and `3 - index(v)` on the boundary, elsewhere 4 and 3. It is 0 for
+/// the integer-grid map of a locally injective seamless map whose cones are `cone_index`; a map
+/// that winds a vertex by a full turn (flip-free, not locally injective,
+/// `Parameterization_report::wound_vertices`) gives that vertex and its cone other valences.
+/// \tparam TriangleMesh a model of `VertexListGraph`
+/// \tparam VertexIndexMap a `ReadablePropertyMap` from vertices to `int` (e.g. `"v:cone_index"`)
+/// \param tm the mesh the quads were extracted from
+/// \param cone_index the cones
+/// \param extraction the extraction's report (valences and where the quad vertices are)
+template <class TriangleMesh, class VertexIndexMap>
+std::size_t count_valences_off_cones(const TriangleMesh& tm, VertexIndexMap cone_index, const Quad_extraction_report& extraction)
+{
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vlist(vertices(tm).begin(), vertices(tm).end());
+  std::size_t off = 0;
+  for(std::size_t i = 0; i < extraction.valence.size() && i < extraction.input_vertex.size() && i < extraction.on_boundary.size(); ++i)
+  {
+    const long v = extraction.input_vertex[i];
+    const int index = v >= 0 && std::size_t(v) < vlist.size() ? int(get(cone_index, vlist[std::size_t(v)])) : 0;
+    off += extraction.valence[i] != (extraction.on_boundary[i] ? 3 : 4) - index;
+  }
+  return off;
 }
 
 /// \ingroup PkgShearSeamlessParameterizationQuads

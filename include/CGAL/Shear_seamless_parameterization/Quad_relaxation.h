@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <utility>
 #include <vector>
@@ -60,8 +61,8 @@ struct Quad_relaxation_report
 /// moved: quad vertices on the boundary, inside sharp edges and at input vertices of a sharp
 /// edge (the feature curves stay where they are). A move is refused if the closest point is on
 /// a face whose normal makes more than 90 degrees with the sum of the (Newell) normals of the
-/// vertex's quads after the move (the other side of a thin part) or if it is farther than the
-/// mean length of the vertex's quad edges (the normal of the face the vertex was on is no
+/// vertex's quads after the move (the other side of a thin part) or if it is farther from
+/// where the vertex was traced than the mean length of its quad edges there (the normal of the face the vertex was on is no
 /// guard: mannequin-devil.off's folded quads wrap thin spikes, and their vertices move across
 /// the tip). The mesh stays a valid polygon mesh (only
 /// points change) and every moved vertex is on the input surface; it is then no longer the
@@ -132,6 +133,22 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
     }
     return Vector_3(n[0], n[1], n[2]);
   };
+  // the traced positions and the mean length of each vertex's quad edges there: a vertex never
+  // ends farther than that from where it was traced (over all rounds)
+  std::vector<Point_3> traced(nq);
+  std::vector<double> reach(nq, 0.);
+  for(Qv v : quads.vertices())
+  {
+    traced[std::size_t(v)] = quads.point(v);
+    double length = 0.;
+    std::size_t k = 0;
+    for(Qv w : CGAL::vertices_around_target(quads.halfedge(v), quads))
+    {
+      length += std::sqrt(CGAL::squared_distance(quads.point(w), quads.point(v)));
+      ++k;
+    }
+    reach[std::size_t(v)] = k > 0 ? length / double(k) : 0.;
+  }
   std::vector<char> movable(nq, 0);
   for(std::size_t i = 0; i < nq; ++i)
   {
@@ -180,19 +197,17 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
       if(!movable[i]) continue;
       const Qv v(static_cast<typename Quads::size_type>(i));
       Vector_3 sum(0, 0, 0);
-      double length = 0.;
       std::size_t k = 0;
       for(Qv w : CGAL::vertices_around_target(quads.halfedge(v), quads))
       {
         sum = sum + (quads.point(w) - CGAL::ORIGIN);
-        length += std::sqrt(CGAL::squared_distance(quads.point(w), quads.point(v)));
         ++k;
       }
       if(k == 0) continue;
       const Point_3 mean = CGAL::ORIGIN + sum / double(k);
       const auto hit = tree.closest_point_and_primitive(mean);
       const Point_3 target = hit.first;
-      if(!(CGAL::squared_distance(target, quads.point(v)) <= (length / double(k)) * (length / double(k)))) continue;
+      if(!(CGAL::squared_distance(target, traced[i]) <= reach[i] * reach[i])) continue;
       const Point_3 old = quads.point(v);
       const auto before = around(v);
       quads.point(v) = target;

@@ -21,7 +21,8 @@ namespace internal {
 // edge(h) from face(h)): the angle defect minus the field's turning around v, walking the faces
 // clockwise (h_{i+1} = opposite(next(h_i)), crossing next(h_i)); on the boundary from the face
 // of the boundary edge ending at v to the other boundary edge. Rounding it gives the index; the
-// distance to the integer is round-off (interior) or the boundary alignment's residual.
+// distance to the integer is round-off (interior) or, without `face_angle`, the boundary
+// alignment's residual.
 // With `face_angle` (the field's angle per face index, in the basis of `geo.halfedge_angle`),
 // the index of a boundary vertex is the one of a map whose two boundary edges at v are
 // iso-lines on the axes nearest to them in their faces: each edge's direction is snapped to
