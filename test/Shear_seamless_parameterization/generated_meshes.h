@@ -141,6 +141,37 @@ void make_spindle(Mesh& m, int segments, int rings, double height)
     }
 }
 
+// A closed cylinder of radius 1 and height `height`, `segments` vertices per ring and `rings`
+// rows of quads (split into triangles), whose planar caps are fans around a centre vertex, as
+// CAD meshes triangulate them (sh1.stl's): a field aligned with the sharp rims turns a full turn
+// around each centre (index 4 there, at a flat vertex).
+template <class Mesh>
+void make_capped_cylinder(Mesh& m, int segments, int rings, double height = 2.)
+{
+  typedef typename Mesh::Point P;
+  typedef typename Mesh::Vertex_index V;
+  m.clear();
+  std::vector<std::vector<V>> ring(rings + 1);
+  for(int k = 0; k <= rings; ++k)
+    for(int i = 0; i < segments; ++i)
+    {
+      const double a = 2 * M_PI * i / segments;
+      ring[k].push_back(m.add_vertex(P(std::cos(a), std::sin(a), height * k / rings)));
+    }
+  const V bottom = m.add_vertex(P(0, 0, 0)), top = m.add_vertex(P(0, 0, height));
+  for(int i = 0; i < segments; ++i)
+  {
+    const int j = (i + 1) % segments;
+    m.add_face(bottom, ring[0][j], ring[0][i]);
+    m.add_face(top, ring[rings][i], ring[rings][j]);
+    for(int k = 0; k < rings; ++k)
+    {
+      m.add_face(ring[k][i], ring[k][j], ring[k + 1][j]);
+      m.add_face(ring[k][i], ring[k + 1][j], ring[k + 1][i]);
+    }
+  }
+}
+
 } // namespace ssp_test
 
 #endif

@@ -247,6 +247,53 @@ void expect_disk_cuts(const std::string& dir, const std::vector<std::string>& fi
 }
 
 // CGAL's demo meshes (always there): genus 0 to 3, closed and with boundaries, up to 89k faces
+// A closed cylinder whose planar caps are fans (as CAD meshes triangulate them, sh1.stl's): the
+// field aligned with the sharp rims turns a full turn around each fan centre, index 4 at a flat
+// vertex. With max_interior_index 3 one quarter turn moves to a rim vertex (3 left). With 2 (quad
+// meshes), the centre keeps 1, as a flat vertex of index 2 would be a quad vertex of valence 2
+// whose two corners are 180 degrees (a non-positive scaled Jacobian): the other three go to rim
+// vertices, one each (none of index 2), spread around the rim (at least 80 degrees apart; they
+// all went to one rim vertex, a second index 2, before).
+TEST(Cross_field, flat_fan_centre_spreads_its_quarter_turns_for_quads)
+{
+  for(int max_index : {3, 2})
+  {
+    Mesh m;
+    ssp_test::make_capped_cylinder(m, 24, 6);
+    auto sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+    auto angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+    auto matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+    auto cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+    EXPECT_EQ(SSP::detect_sharp_edges(m, 60., sharp), 48u);
+    ASSERT_EQ(SSP::compute_cross_field(m, sharp, angle, SSP::Cross_field_options()), SSP::OK);
+    SSP::Cross_field_statistics st;
+    ASSERT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &st, true, max_index), SSP::OK);
+    EXPECT_EQ(st.index_sum, 8);
+    const Vertex bottom(Mesh::size_type(24 * 7)), top(Mesh::size_type(24 * 7 + 1));
+    EXPECT_EQ(get(cone, bottom), max_index == 3 ? 3 : 1);
+    EXPECT_EQ(get(cone, top), max_index == 3 ? 3 : 1);
+    EXPECT_EQ(st.repaired_quarter_turns, max_index == 3 ? 2u : 6u);
+    for(double z : {0., 2.})
+    {
+      std::vector<double> azimuths;
+      for(Vertex v : vertices(m))
+      {
+        const auto& p = m.point(v);
+        if(v == bottom || v == top || p.z() != z || get(cone, v) == 0) continue;
+        EXPECT_EQ(get(cone, v), 1) << p;
+        azimuths.push_back(std::atan2(p.y(), p.x()) * 180. / M_PI);
+      }
+      EXPECT_EQ(azimuths.size(), max_index == 3 ? 1u : 3u) << "rim z = " << z;
+      for(std::size_t i = 0; i < azimuths.size(); ++i)
+        for(std::size_t j = i + 1; j < azimuths.size(); ++j)
+        {
+          const double gap = std::abs(azimuths[i] - azimuths[j]);
+          EXPECT_GE((std::min)(gap, 360. - gap), 80.) << "rim z = " << z;
+        }
+    }
+  }
+}
+
 TEST(Cross_field, poincare_hopf_on_demo_meshes)
 {
   expect_poincare_hopf(demo_dir, {"eight.off", "helmet.off", "couplingdown.off", "elephant.off", "knot1.off",

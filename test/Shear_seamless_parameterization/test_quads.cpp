@@ -633,12 +633,14 @@ TEST(QuadPipeline, RelaxationUnfoldsTheQuadsAtCones)
   EXPECT_GE(g1.relaxation.moves, g1.relaxation.moved_vertices);
   EXPECT_GE(g1.relaxation.rounds, 1);
   // with every input edge sharp only the quad vertices inside faces may move: the cone's
-  // stays, and holes.off's fold with it (the vertices that move are all inside faces)
+  // stays (the vertices that move are all inside faces); the compass search unfolds holes.off's
+  // quad by moving them alone (with the Laplacian step alone the fold stayed)
   Mesh q2 = q0;
   const auto all_sharp = CGAL::Constant_property_map<Mesh::Edge_index, bool>(true);
   const SSP::Quad_relaxation_report r2 = SSP::relax_folded_quads(m, all_sharp, q2, x0);
   EXPECT_EQ(r2.folded_corners_before, s0.non_positive_corners);
-  EXPECT_GT(r2.folded_corners_after, 0u);
+  EXPECT_EQ(r2.folded_corners_after, 0u);
+  EXPECT_GT(r2.moved_vertices, 0u);
   for(auto v : q2.vertices())
     if(q2.point(v) != q0.point(v))
     {
@@ -651,6 +653,90 @@ TEST(QuadPipeline, RelaxationUnfoldsTheQuadsAtCones)
   one.max_rounds = 1;
   const SSP::Quad_relaxation_report r3 = SSP::relax_folded_quads(m, sharp.first, q3, x0, one);
   EXPECT_EQ(r3.rounds, 1);
+}
+
+// The compass search of relax_folded_quads(): three quads around a valence-3 vertex v of a
+// plane, the six other vertices on the boundary (they stay). v is at the mean of its
+// neighbours a, b, c, so the Laplacian step cannot move it, and there the quad (v, a, d, b)
+// folds (d is beyond the line ab but off to a's side: the diagonal vd misses the edge ab). The
+// search finds a point where no corner folds, within a quad edge of v, on the plane; the normal
+// of each cell (Quad_cell_quality::normal) is the plane's.
+TEST(QuadPipeline, RelaxationSearchesWhereTheMeanCannotUnfold)
+{
+  Mesh plane;
+  ssp_test::make_square(plane, 4, 6.);  // [0, 6]^2, z = 0, facing +z
+  auto sharp = plane.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  Mesh quads;
+  auto at = [&](double x, double y) { return quads.add_vertex(Point_3(3. + x, 3. + y, 0.)); };
+  const vertex_descriptor v = at(0., 0.), a = at(0., 1.), b = at(-0.87, -0.5), c = at(0.87, -0.5);
+  const vertex_descriptor d = at(0.2, 1.8), e = at(0., -1.2), f = at(0.9, 0.6);
+  quads.add_face(v, a, d, b);
+  quads.add_face(v, b, e, c);
+  quads.add_face(v, c, f, a);
+  ASSERT_EQ(quads.number_of_faces(), 3u);
+  SSP::Quad_extraction_report x;
+  x.vertices = quads.number_of_vertices();
+  x.input_vertex.assign(x.vertices, -1);
+  x.input_edge.assign(x.vertices, -1);
+  x.on_boundary.assign(x.vertices, true);
+  x.on_boundary[std::size_t(v)] = false;
+  const Mesh before = quads;
+  const SSP::Quad_quality_statistics s0 = SSP::quad_quality(before);
+  EXPECT_EQ(s0.non_positive_corners, 1u);
+  SSP::Quad_relaxation_options off;
+  off.max_rounds = 0;
+  Mesh q0 = before;
+  EXPECT_EQ(SSP::relax_folded_quads(plane, sharp, q0, x, off).moves, 0u);
+  EXPECT_EQ(q0.point(v), before.point(v));
+  const SSP::Quad_relaxation_report r = SSP::relax_folded_quads(plane, sharp, quads, x);
+  std::vector<SSP::Quad_cell_quality> cells;
+  const SSP::Quad_quality_statistics s1 = SSP::quad_quality(quads, &cells);
+  std::cout << "star: v moved to " << quads.point(v) << ", min scaled Jacobian " << s0.min_scaled_jacobian << " -> "
+            << s1.min_scaled_jacobian << " in " << r.moves << " moves" << std::endl;
+  EXPECT_EQ(r.folded_corners_before, 1u);
+  EXPECT_EQ(r.folded_corners_after, 0u);
+  EXPECT_EQ(s1.non_positive_corners, 0u);
+  EXPECT_EQ(r.moved_vertices, 1u);
+  EXPECT_NEAR(quads.point(v).z(), 0., 1e-12);
+  EXPECT_LE(std::sqrt(CGAL::squared_distance(quads.point(v), before.point(v))), 1. + 1e-12);  // (its edges have length 1)
+  for(vertex_descriptor w : {a, b, c, d, e, f}) EXPECT_EQ(quads.point(w), before.point(w));
+  ASSERT_EQ(cells.size(), 3u);
+  for(const SSP::Quad_cell_quality& q : cells)
+  {
+    EXPECT_NEAR(q.normal[0], 0., 1e-12);
+    EXPECT_NEAR(q.normal[1], 0., 1e-12);
+    EXPECT_NEAR(q.normal[2], 1., 1e-12);
+  }
+}
+
+// A closed cylinder with fan caps (sh1.stl's caps): with parameterization_options_for_quads()
+// each fan centre keeps index 1 and three rim vertices get the rest (see Cross_field's
+// flat_fan_centre test); the quad mesh then has valence 4 - index at every cone and no folded
+// corner even before the relaxation (it had two, 180-degree corners at valence-2 vertices, when
+// the centres kept index 2).
+TEST(QuadPipeline, FanCapsGiveQuadsWithoutFoldedCorners)
+{
+  Mesh m;
+  ssp_test::make_capped_cylinder(m, 24, 6);
+  SSP::Integer_grid_options go;
+  go.target_quads = 300;
+  const SSP::Parameterization_options options = SSP::parameterization_options_for_quads(m, go);
+  UV_map uv = corner_uv(m);
+  SSP::Parameterization_report pr;
+  ASSERT_EQ(SSP::parameterize(m, uv, options, &pr), SSP::OK) << pr.message;
+  EXPECT_EQ(pr.flipped_faces, 0u);
+  EXPECT_EQ(pr.field.cones, 8u);
+  Mesh quads;
+  SSP::Quad_extraction_report qr;
+  const SSP::Integer_grid_report g = SSP::quad_mesh_from_seamless_map(m, uv, quads, go, &qr);
+  ASSERT_TRUE(g.ok) << g.message;
+  EXPECT_TRUE(qr.manifold);
+  EXPECT_TRUE(qr.closed);
+  EXPECT_EQ(qr.genus, 0);
+  expect_valences_at_cones(m, qr, "capped cylinder");
+  EXPECT_EQ(qr.irregular_vertices.size(), 8u);
+  EXPECT_EQ(g.relaxation.folded_corners_before, 0u);
+  EXPECT_EQ(SSP::quad_quality(quads).non_positive_corners, 0u);
 }
 
 // Parameterization_options::max_cone_index on a spindle whose tips have angle sums near pi/2

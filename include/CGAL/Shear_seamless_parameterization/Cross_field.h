@@ -385,8 +385,13 @@ Error_code compute_cross_field(const TriangleMesh& tm, EdgeIsSharpMap sharp, Fac
 ///
 /// An interior index above `max_interior_index` (at most 3: index 4 is a cone angle of 0, which
 /// no layout realizes) and a boundary index above 1 are moved to neighbours, a quarter turn at a
-/// time, by changing matchings. A quad mesh needs `max_interior_index = 2`: a cone of index 3
-/// (cone angle pi/2, at a spike) would be a quad vertex of valence 1, which no polygon mesh holds.
+/// time, by changing matchings, to neighbours spread around the vertex and not made cones of a
+/// larger index where others can take them. A quad mesh needs `max_interior_index = 2`: a cone
+/// of index 3 (cone angle pi/2, at a spike) would be a quad vertex of valence 1, which no polygon
+/// mesh holds; with it, an interior index 2 at a vertex of angle sum >= 3 pi/2 is moved down to 1
+/// too (a quad vertex of valence 2 there has a corner of at least 3 pi/4 on the surface, of pi at
+/// a flat vertex such as the centre of a fan-triangulated planar cap, whose field aligned with the
+/// cap's sharp rim has index 4).
 /// Returns `ERROR_WRONG_PARAMETER` (and writes nothing) if `max_interior_index` is not 1, 2 or 3.
 /// \tparam FaceAngleMap a `ReadablePropertyMap` from faces to `double`
 /// \tparam EdgeMatchingMap a `WritablePropertyMap` from edges to `int`
@@ -455,23 +460,71 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     ++index_of[wi];
   };
   std::size_t repaired = 0;
-  auto limit = [&](std::size_t vi) { return is_border(idx.vertex_list[vi], tm) ? 1 : max_interior_index; };
+  // With max_interior_index = 2 (quad meshes), an interior vertex of index 2 whose angle sum is
+  // at least 3 pi/2 is over the limit too: its two quads (valence 2) have corners summing to its
+  // angle sum, at least one of them >= 3 pi/4, and at a flat vertex (the centre of a fan
+  // triangulating a planar cap, index 4 from the feature alignment alone) both are pi, a
+  // non-positive scaled Jacobian. Two cones of index 1 have corners of 2 pi/3 there.
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  auto angle_sum_at = [&](std::size_t vi) {
+    double s = 0.;
+    for(auto h : CGAL::halfedges_around_target(idx.vertex_list[vi], tm))
+      if(!is_border(h, tm)) s += geo.corner_angle[idx.h(h)];
+    return s;
+  };
+  auto limit = [&](std::size_t vi) {
+    if(is_border(idx.vertex_list[vi], tm)) return 1;
+    if(max_interior_index == 2 && index_of[vi] >= 2 && angle_sum_at(vi) >= 1.5 * M_PI) return 1;
+    return max_interior_index;
+  };
   for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
   {
+    // the quarter turns moved off one vertex go to neighbours spread around it (by the angle
+    // position of their edge), and to a neighbour that is not a cone before one that is: the
+    // centre of a fan has only cap-rim neighbours, and stacking them on one rim vertex made a
+    // cone of index 2 there
+    std::vector<double> moved_at;
     while(index_of[vi] > limit(vi))
     {
-      typename boost::graph_traits<TriangleMesh>::halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
-      int best_cost = std::numeric_limits<int>::max();
+      halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
+      int best_cost = std::numeric_limits<int>::max(), best_after = 0;
+      double best_spread = -1., position = 0.;
       for(auto h : CGAL::halfedges_around_source(idx.vertex_list[vi], tm))
       {
+        // position of edge(h) around vi: the corner angle of face(h) at vi, summed
+        const double here = position;
+        if(!is_border(h, tm)) position += geo.corner_angle[idx.h(prev(h, tm))];
         if(is_border(edge(h, tm), tm)) continue;
         const std::size_t wi = idx.v(target(h, tm));
         const int after = index_of[wi] + 1;
-        if(after > limit(wi)) continue;
+        if(after > limit(wi) || (after == 2 && max_interior_index == 2 && !is_border(idx.vertex_list[wi], tm) &&
+                                 angle_sum_at(wi) >= 1.5 * M_PI))
+          continue;
         const int cost = std::abs(after) - std::abs(index_of[wi]) + (is_border(idx.vertex_list[wi], tm) ? 2 : 0);
-        if(cost < best_cost) { best_cost = cost; best = h; }
+        double spread = 4. * M_PI;
+        for(double a : moved_at)
+        {
+          const double d = std::abs(here - a);
+          spread = (std::min)(spread, (std::min)(d, 2. * M_PI - d));
+        }
+        if(cost < best_cost || (cost == best_cost && (std::abs(after) < std::abs(best_after) ||
+                                                      (std::abs(after) == std::abs(best_after) && spread > best_spread))))
+        {
+          best_cost = cost;
+          best_after = after;
+          best_spread = spread;
+          best = h;
+        }
       }
       if(best == boost::graph_traits<TriangleMesh>::null_halfedge()) break;
+      // (recomputed: the position of best)
+      double at = 0.;
+      for(auto h : CGAL::halfedges_around_source(idx.vertex_list[vi], tm))
+      {
+        if(h == best) break;
+        if(!is_border(h, tm)) at += geo.corner_angle[idx.h(prev(h, tm))];
+      }
+      moved_at.push_back(at);
       move_quarter_turn(best, vi, idx.v(target(best, tm)));
       ++repaired;
     }

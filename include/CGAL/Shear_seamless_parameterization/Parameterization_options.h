@@ -67,7 +67,9 @@ struct Parameterization_options
   /// the largest index (in quarter turns) an interior cone of the computed field may have: 3 (a
   /// cone angle of pi/2, at spikes whose angle sum is near it) is the most a layout realizes;
   /// a quad mesh needs 2, since a cone of index 3 would be a quad vertex of valence 1, which no
-  /// polygon mesh holds (`ssp_parameterize --quads` sets it). The excess moves to a neighbour
+  /// polygon mesh holds (`ssp_parameterize --quads` sets it); with 2, an index 2 at a vertex of
+  /// angle sum >= 3 pi/2 is lowered to 1 as well (a quad vertex of valence 2 at a flat vertex has
+  /// two corners of 180 degrees). The excess moves to neighbours
   /// (`compute_matchings_and_cones()`); given cones and matchings, and the cones of a start map,
   /// are not changed. 1 to 3, else `parameterize()` returns `ERROR_WRONG_PARAMETER`.
   int max_cone_index = 3;

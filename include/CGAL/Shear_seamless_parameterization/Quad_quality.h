@@ -34,6 +34,8 @@ struct Quad_cell_quality
   std::vector<double> corner_angles;
   /// its longest edge over its shortest edge (1 for a square)
   double aspect_ratio = 1.;
+  /// its unit Newell normal (the normal of the scaled Jacobians; 0 for a degenerate polygon)
+  std::array<double, 3> normal{{0., 0., 0.}};
 };
 
 /// \ingroup PkgShearSeamlessParameterizationQuads
@@ -109,6 +111,7 @@ Quad_cell_quality polygon_quality(const std::vector<Point_3>& corners)
     q.corner_angles.push_back(std::acos(c) * 180. / M_PI);
   }
   q.aspect_ratio = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
+  q.normal = normal;
   return q;
 }
 

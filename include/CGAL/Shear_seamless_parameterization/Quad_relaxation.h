@@ -53,11 +53,14 @@ struct Quad_relaxation_report
 /// moves the vertices of the quads with a folded corner (scaled Jacobian <= 0, see
 /// `polygon_quality()`) and of their neighbours, one at a time, to the point of the input surface
 /// closest to the mean of its quad neighbours, where that makes its quads better: fewer folded
-/// corners, or as many and a larger smallest scaled Jacobian. Such corners sit at cones of index
+/// corners, or as many and a larger smallest scaled Jacobian; where it does not, a compass search
+/// (eight directions in the plane of its quads, steps from a quarter of the reach below down to a
+/// 32nd of it, each point taken to the closest surface point) looks for a better point. Such corners sit at cones of index
 /// +1 (valence 3) where the optimized map's first ring is uneven: one 90-degree sector of the
 /// cone's UV angle covers up to 200 degrees of surface at quads of about the ring's size, and
-/// its quad folds along a diagonal; the cone's own quad vertex must move (moving only its
-/// neighbours fixed none of torus.obj's, holes.off's and mannequin-devil.off's folds). Never
+/// its quad folds along a diagonal; the cone's own quad vertex may move (with the Laplacian step
+/// alone, moving only its neighbours fixed none of torus.obj's, holes.off's and
+/// mannequin-devil.off's folds). Never
 /// moved: quad vertices on the boundary, inside sharp edges and at input vertices of a sharp
 /// edge (the feature curves stay where they are). A move is refused if the closest point is on
 /// a face whose normal makes more than 90 degrees with the sum of the (Newell) normals of the
@@ -91,22 +94,30 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   const auto t0 = std::chrono::steady_clock::now();
   Quad_relaxation_report r;
-  auto folded_corners = [&](Qf f) {
+  auto quality_of = [&](Qf f) {
     std::vector<Point_3> p;
     for(Qv v : CGAL::vertices_around_face(quads.halfedge(f), quads)) p.push_back(quads.point(v));
-    const Quad_cell_quality q = polygon_quality(p);
+    return polygon_quality(p);
+  };
+  auto folded_in = [](const Quad_cell_quality& q) {
     std::size_t n = 0;
     for(double sj : q.corner_scaled_jacobians) n += !(sj > 0.);
-    return std::make_pair(n, q.min_scaled_jacobian);
+    return n;
   };
+  // the folded corners of all quads, and the quads that have one
   std::vector<Qf> folded;
-  for(Qf f : quads.faces())
-  {
-    const std::size_t n = folded_corners(f).first;
-    r.folded_corners_before += n;
-    if(n > 0) folded.push_back(f);
-  }
-  r.folded_corners_after = r.folded_corners_before;
+  auto count_folded = [&]() {
+    folded.clear();
+    std::size_t total = 0;
+    for(Qf f : quads.faces())
+    {
+      const std::size_t n = folded_in(quality_of(f));
+      total += n;
+      if(n > 0) folded.push_back(f);
+    }
+    return total;
+  };
+  r.folded_corners_before = r.folded_corners_after = count_folded();
   const std::size_t nq = quads.number_of_vertices();
   if(options.max_rounds <= 0 || folded.empty() || extraction.input_vertex.size() != nq ||
      extraction.input_edge.size() != nq || extraction.on_boundary.size() != nq)
@@ -121,17 +132,6 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
     const auto h = halfedge(f, tm);
     const Point_3 a = get(vpm, source(h, tm)), b = get(vpm, target(h, tm)), c = get(vpm, target(next(h, tm), tm));
     return CGAL::cross_product(b - a, c - a);
-  };
-  auto newell = [&](Qf f) {
-    double n[3] = {0, 0, 0};
-    for(auto h : CGAL::halfedges_around_face(quads.halfedge(f), quads))
-    {
-      const Point_3 a = quads.point(quads.source(h)), b = quads.point(quads.target(h));
-      n[0] += (a.y() - b.y()) * (a.z() + b.z());
-      n[1] += (a.z() - b.z()) * (a.x() + b.x());
-      n[2] += (a.x() - b.x()) * (a.y() + b.y());
-    }
-    return Vector_3(n[0], n[1], n[2]);
   };
   // the traced positions and the mean length of each vertex's quad edges there: a vertex never
   // ends farther than that from where it was traced (over all rounds)
@@ -167,18 +167,27 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
   }
   Tree tree(faces(tm).first, faces(tm).second, tm);
   tree.accelerate_distance_queries();
-  // the quality of the quads around v: (folded corners, smallest scaled Jacobian)
+  // the quads around v: folded corners, smallest scaled Jacobian, sum of unit normals
+  struct Around
+  {
+    std::size_t folded = 0;
+    double lowest = (std::numeric_limits<double>::max)();
+    Vector_3 normal = Vector_3(0, 0, 0);
+  };
   auto around = [&](Qv v) {
-    std::size_t n = 0;
-    double lo = (std::numeric_limits<double>::max)();
+    Around a;
     for(Qf f : CGAL::faces_around_target(quads.halfedge(v), quads))
     {
       if(f == Quads::null_face()) continue;
-      const auto q = folded_corners(f);
-      n += q.first;
-      lo = (std::min)(lo, q.second);
+      const Quad_cell_quality q = quality_of(f);
+      a.folded += folded_in(q);
+      a.lowest = (std::min)(a.lowest, q.min_scaled_jacobian);
+      a.normal = a.normal + Vector_3(q.normal[0], q.normal[1], q.normal[2]);
     }
-    return std::make_pair(n, lo);
+    return a;
+  };
+  auto better = [](const Around& a, const Around& b) {
+    return a.folded < b.folded || (a.folded == b.folded && a.lowest > b.lowest);
   };
   std::vector<char> moved(nq, 0);
   for(int round = 0; round < options.max_rounds && !folded.empty(); ++round)
@@ -196,6 +205,23 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
     {
       if(!movable[i]) continue;
       const Qv v(static_cast<typename Quads::size_type>(i));
+      const Point_3 start = quads.point(v);
+      Point_3 best_point = start;
+      Around best = around(v);
+      // moves v to the surface point closest to `wanted` if that is better than `best` (then
+      // the new best), within reach of the traced position and on a face that looks the way
+      // the quads there do; v is left at best_point
+      auto try_point = [&](const Point_3& wanted) {
+        const auto hit = tree.closest_point_and_primitive(wanted);
+        if(!(CGAL::squared_distance(hit.first, traced[i]) <= reach[i] * reach[i])) return false;
+        quads.point(v) = hit.first;
+        const Around a = around(v);
+        const bool ok = a.normal * normal_of(hit.second) > 0. && better(a, best);
+        if(ok) { best = a; best_point = hit.first; }
+        quads.point(v) = best_point;
+        return ok;
+      };
+      // first the mean of its neighbours (a Laplacian step)
       Vector_3 sum(0, 0, 0);
       std::size_t k = 0;
       for(Qv w : CGAL::vertices_around_target(quads.halfedge(v), quads))
@@ -203,37 +229,44 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
         sum = sum + (quads.point(w) - CGAL::ORIGIN);
         ++k;
       }
-      if(k == 0) continue;
-      const Point_3 mean = CGAL::ORIGIN + sum / double(k);
-      const auto hit = tree.closest_point_and_primitive(mean);
-      const Point_3 target = hit.first;
-      if(!(CGAL::squared_distance(target, traced[i]) <= reach[i] * reach[i])) continue;
-      const Point_3 old = quads.point(v);
-      const auto before = around(v);
-      quads.point(v) = target;
-      const auto after = around(v);
-      // the surface there faces the way the quads around it do (not the other side of a thin part)
-      const Vector_3 surface_normal = normal_of(hit.second);
-      Vector_3 quads_normal(0, 0, 0);
-      for(Qf f : CGAL::faces_around_target(quads.halfedge(v), quads))
-        if(f != Quads::null_face()) quads_normal = quads_normal + newell(f);
-      if(quads_normal * surface_normal > 0. && (after.first < before.first || (after.first == before.first && after.second > before.second)))
+      bool improved = try_point(CGAL::ORIGIN + sum / double(k));
+      // else a compass search on the surface: eight directions in the tangent plane of the
+      // quads, steps from a quarter of the reach down to a 32nd, taking the better point (horse's
+      // two cones of index 1 a tenth of a quad apart, whose quad folds over the ear, need it)
+      if(!improved)
+      {
+        const Vector_3 n = best.normal;
+        const double nn = n * n;
+        if(nn > 0.)
+        {
+          const Vector_3 u = std::abs(n.x()) < std::abs(n.y()) ? CGAL::cross_product(n, Vector_3(1, 0, 0))
+                                                               : CGAL::cross_product(n, Vector_3(0, 1, 0));
+          const Vector_3 e1 = u / std::sqrt(u * u), w = CGAL::cross_product(n / std::sqrt(nn), e1);
+          double step = reach[i] / 4.;
+          for(int halvings = 0, tries = 0; halvings < 4 && tries < 12;)
+          {
+            bool found = false;
+            const Point_3 here = best_point;
+            for(int d = 0; d < 8; ++d)
+            {
+              const double a = d * M_PI / 4.;
+              found = try_point(here + step * (std::cos(a) * e1 + std::sin(a) * w)) || found;
+            }
+            if(found) { improved = true; ++tries; }
+            else { step /= 2.; ++halvings; }
+          }
+        }
+      }
+      if(improved)
       {
         ++accepted;
         ++r.moves;
         if(!moved[i]) { moved[i] = 1; ++r.moved_vertices; }
       }
       else
-        quads.point(v) = old;
+        quads.point(v) = start;
     }
-    folded.clear();
-    r.folded_corners_after = 0;
-    for(Qf f : quads.faces())
-    {
-      const std::size_t n = folded_corners(f).first;
-      r.folded_corners_after += n;
-      if(n > 0) folded.push_back(f);
-    }
+    r.folded_corners_after = count_folded();
     if(accepted == 0) break;
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
