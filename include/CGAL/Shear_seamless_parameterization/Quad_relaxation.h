@@ -53,7 +53,8 @@ struct Quad_relaxation_report
 /// moves the vertices of the quads with a folded corner (scaled Jacobian <= 0, see
 /// `polygon_quality()`) and of their neighbours, one at a time, to the point of the input surface
 /// closest to the mean of its quad neighbours, where that makes its quads better: fewer folded
-/// corners, or as many and a larger smallest scaled Jacobian; where it does not, a compass search
+/// corners, or as many and a larger smallest scaled Jacobian; where it does not and its quads
+/// fold, a compass search
 /// (eight directions in the plane of its quads, steps from a quarter of the reach below down to a
 /// 32nd of it, each point taken to the closest surface point) looks for a better point. Such corners sit at cones of index
 /// +1 (valence 3) where the optimized map's first ring is uneven: one 90-degree sector of the
@@ -230,10 +231,13 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
         ++k;
       }
       bool improved = try_point(CGAL::ORIGIN + sum / double(k));
-      // else a compass search on the surface: eight directions in the tangent plane of the
-      // quads, steps from a quarter of the reach down to a 32nd, taking the better point (horse's
-      // two cones of index 1 a tenth of a quad apart, whose quad folds over the ear, need it)
-      if(!improved)
+      // else, if one of its quads folds, a compass search on the surface: eight directions in
+      // the tangent plane of the quads, steps from a quarter of the reach down to a 32nd, taking
+      // the better point (horse's two cones of index 1 a tenth of a quad apart, whose quad folds
+      // over the ear, need it). Not for the unfolded neighbours: raising their smallest scaled
+      // Jacobian alone moved many and made the mean corner deviation worse (torus.obj 2.90 ->
+      // 2.97 degrees)
+      if(!improved && best.folded > 0)
       {
         const Vector_3 n = best.normal;
         const double nn = n * n;
