@@ -4,6 +4,7 @@
 # table): the program's JSON for both, then summarize_quads.py prints the table.
 # usage: quads_iso_vs_shear.sh SSP_PARAMETERIZE OUT_DIR MESH...
 # Runs two meshes at a time; a run whose JSON exists in OUT_DIR is kept (re-run by removing it).
+# Files are named by the mesh's base name: give meshes of distinct base names.
 set -u
 bin=$1; out=$2; shift 2
 mkdir -p "$out"

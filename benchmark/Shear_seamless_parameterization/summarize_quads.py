@@ -20,25 +20,28 @@ def load(path):
 def main():
     out = sys.argv[1]
     rows = []
-    for sp in sorted(glob.glob(os.path.join(out, "*.shear.json"))):
-        m = os.path.basename(sp)[:-len(".shear.json")]
-        s = load(sp)
+    # every mesh run (a log), also those whose run wrote no JSON (killed by the timeout)
+    for sp in sorted(glob.glob(os.path.join(out, "*.shear.log"))):
+        m = os.path.basename(sp)[:-len(".shear.log")]
+        s = load(os.path.join(out, m + ".shear.json"))
         i = load(os.path.join(out, m + ".iso.json"))
         rows.append((m, s, i))
     print("| mesh | cones | h | quads iso / shear | mean abs(angle - 90) iso / shear | within 10 deg | "
-          "min scaled Jacobian | folded corners extracted -> relaxed, iso / shear | valences off cones |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "min scaled Jacobian | edge length spread | folded corners extracted -> relaxed, iso / shear | valences off cones (shear) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     def q(d):
         return d["quads"] if d and d.get("quads") and d["quads"].get("ok") else None
     for m, s, i in rows:
         qs, qi = q(s), q(i)
         if qs is None:
-            print("| %s | | | no quads (%s) | | | | | |" % (m, (s or {}).get("error", "no run")))
+            print("| %s | | | no quads (%s) | | | | | | |" % (m, (s or {}).get("error", "no run")))
             continue
         cones = s["runs"][0]["cones"]
+        def num(f, x, fmt):
+            v = f(x) if x else None
+            return fmt % v if v is not None else "-"  # (null: a non-finite value)
         def pair(f, fmt):
-            a = fmt % f(qi) if qi else "-"
-            return "%s / %s" % (a, fmt % f(qs))
+            return "%s / %s" % (num(f, qi, fmt), num(f, qs, fmt))
         def quads_pair(qi, qs):
             if not qi:
                 return "- / %d" % qs["quads"]
@@ -49,11 +52,12 @@ def main():
         def folds(x):
             r = x["relaxation"]
             return "%d -> %d" % (r["folded_corners_before"], r["folded_corners_after"])
-        print("| %s | %d | %.4g | %s | %s | %s | %s | %s / %s | %s |" % (
+        print("| %s | %d | %.4g | %s | %s | %s | %s | %s | %s / %s | %s |" % (
             m, cones, qs["quad_size"], quads_pair(qi, qs),
             pair(lambda x: x["quality"]["mean_angle_deviation_deg"], "%.2f"),
             pair(lambda x: x["quality"]["fraction_within_10_deg"], "%.2f"),
             pair(lambda x: x["quality"]["min_scaled_jacobian"], "%.2f"),
+            pair(lambda x: x["quality"]["edge_length_deviation"], "%.2f"),
             folds(qi) if qi else "-", folds(qs), qs.get("valences_off_cones", "")))
 
 

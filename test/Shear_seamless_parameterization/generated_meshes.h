@@ -144,9 +144,11 @@ void make_spindle(Mesh& m, int segments, int rings, double height)
 // A closed cylinder of radius 1 and height `height`, `segments` vertices per ring and `rings`
 // rows of quads (split into triangles), whose planar caps are fans around a centre vertex, as
 // CAD meshes triangulate them (sh1.stl's): a field aligned with the sharp rims turns a full turn
-// around each centre (index 4 there, at a flat vertex).
+// around each centre (index 4 there, at a flat vertex). With `uneven`, the rim vertex i is at
+// the azimuth 2 pi (i / segments)^2 instead of 2 pi i / segments (fan angles from 0.1 to 28
+// degrees at 24 segments).
 template <class Mesh>
-void make_capped_cylinder(Mesh& m, int segments, int rings, double height = 2.)
+void make_capped_cylinder(Mesh& m, int segments, int rings, double height = 2., bool uneven = false)
 {
   typedef typename Mesh::Point P;
   typedef typename Mesh::Vertex_index V;
@@ -155,7 +157,7 @@ void make_capped_cylinder(Mesh& m, int segments, int rings, double height = 2.)
   for(int k = 0; k <= rings; ++k)
     for(int i = 0; i < segments; ++i)
     {
-      const double a = 2 * M_PI * i / segments;
+      const double t = double(i) / segments, a = 2 * M_PI * (uneven ? t * t : t);
       ring[k].push_back(m.add_vertex(P(std::cos(a), std::sin(a), height * k / rings)));
     }
   const V bottom = m.add_vertex(P(0, 0, 0)), top = m.add_vertex(P(0, 0, height));

@@ -253,13 +253,16 @@ void expect_disk_cuts(const std::string& dir, const std::vector<std::string>& fi
 // meshes), the centre keeps 1, as a flat vertex of index 2 would be a quad vertex of valence 2
 // whose two corners are 180 degrees (a non-positive scaled Jacobian): the other three go to rim
 // vertices, one each (none of index 2), spread around the rim (at least 80 degrees apart; they
-// all went to one rim vertex, a second index 2, before).
+// all went to one rim vertex, a second index 2, before), also on a fan of uneven angles (where
+// positions shifted by one edge put two of them 70 degrees apart).
 TEST(Cross_field, flat_fan_centre_spreads_its_quarter_turns_for_quads)
 {
   for(int max_index : {3, 2})
+  for(bool uneven : {false, true})
   {
+    SCOPED_TRACE(std::string(uneven ? "uneven" : "even") + " fan, max_interior_index " + std::to_string(max_index));
     Mesh m;
-    ssp_test::make_capped_cylinder(m, 24, 6);
+    ssp_test::make_capped_cylinder(m, 24, 6, 2., uneven);
     auto sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
     auto angle = m.add_property_map<Face, double>("f:angle", 0.).first;
     auto matching = m.add_property_map<Edge, int>("e:matching", 0).first;

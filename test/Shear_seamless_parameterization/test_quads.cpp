@@ -698,7 +698,9 @@ TEST(QuadPipeline, RelaxationSearchesWhereTheMeanCannotUnfold)
   EXPECT_EQ(s1.non_positive_corners, 0u);
   EXPECT_EQ(r.moved_vertices, 1u);
   EXPECT_NEAR(quads.point(v).z(), 0., 1e-12);
-  EXPECT_LE(std::sqrt(CGAL::squared_distance(quads.point(v), before.point(v))), 1. + 1e-12);  // (its edges have length 1)
+  double reach = 0.;  // the mean length of v's edges
+  for(vertex_descriptor w : {a, b, c}) reach += std::sqrt(CGAL::squared_distance(before.point(v), before.point(w))) / 3.;
+  EXPECT_LE(std::sqrt(CGAL::squared_distance(quads.point(v), before.point(v))), reach * (1. + 1e-12));
   for(vertex_descriptor w : {a, b, c, d, e, f}) EXPECT_EQ(quads.point(w), before.point(w));
   ASSERT_EQ(cells.size(), 3u);
   for(const SSP::Quad_cell_quality& q : cells)

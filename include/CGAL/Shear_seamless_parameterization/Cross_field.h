@@ -483,16 +483,26 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
     // position of their edge), and to a neighbour that is not a cone before one that is: the
     // centre of a fan has only cap-rim neighbours, and stacking them on one rim vertex made a
     // cone of index 2 there
+    if(!(index_of[vi] > limit(vi))) continue;
     std::vector<double> moved_at;
+    const auto v = idx.vertex_list[vi];
+    const bool vi_on_border = static_cast<bool>(is_border(v, tm));
+    const double around_vi = angle_sum_at(vi);
+    // the first outgoing halfedge: on the boundary the one after the border, so that the
+    // positions below grow across the faces only
+    halfedge_descriptor first = opposite(halfedge(v, tm), tm);
+    if(vi_on_border)
+      for(auto h : CGAL::halfedges_around_source(v, tm))
+        if(is_border(h, tm)) { first = next(opposite(h, tm), tm); break; }
     while(index_of[vi] > limit(vi))
     {
       halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
       int best_cost = std::numeric_limits<int>::max(), best_after = 0;
-      double best_spread = -1., position = 0.;
-      for(auto h : CGAL::halfedges_around_source(idx.vertex_list[vi], tm))
+      double best_spread = -1., best_position = 0., position = 0.;
+      for(auto h : CGAL::halfedges_around_source(first, tm))
       {
-        // position of edge(h) around vi: the corner angle of face(h) at vi, summed
-        const double here = position;
+        // position of edge(h) around vi: the corner angles at vi summed (the circulator goes
+        // h -> next(opposite(h)), so face(h) is between the previous edge and this one)
         if(!is_border(h, tm)) position += geo.corner_angle[idx.h(prev(h, tm))];
         if(is_border(edge(h, tm), tm)) continue;
         const std::size_t wi = idx.v(target(h, tm));
@@ -501,11 +511,13 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
                                  angle_sum_at(wi) >= 1.5 * M_PI))
           continue;
         const int cost = std::abs(after) - std::abs(index_of[wi]) + (is_border(idx.vertex_list[wi], tm) ? 2 : 0);
+        // angular distance to the edges already chosen (around the whole angle sum inside, along
+        // the boundary's fan at a boundary vertex)
         double spread = 4. * M_PI;
         for(double a : moved_at)
         {
-          const double d = std::abs(here - a);
-          spread = (std::min)(spread, (std::min)(d, 2. * M_PI - d));
+          const double d = std::abs(position - a);
+          spread = (std::min)(spread, vi_on_border ? d : (std::min)(d, around_vi - d));
         }
         if(cost < best_cost || (cost == best_cost && (std::abs(after) < std::abs(best_after) ||
                                                       (std::abs(after) == std::abs(best_after) && spread > best_spread))))
@@ -513,18 +525,12 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
           best_cost = cost;
           best_after = after;
           best_spread = spread;
+          best_position = position;
           best = h;
         }
       }
       if(best == boost::graph_traits<TriangleMesh>::null_halfedge()) break;
-      // (recomputed: the position of best)
-      double at = 0.;
-      for(auto h : CGAL::halfedges_around_source(idx.vertex_list[vi], tm))
-      {
-        if(h == best) break;
-        if(!is_border(h, tm)) at += geo.corner_angle[idx.h(prev(h, tm))];
-      }
-      moved_at.push_back(at);
+      moved_at.push_back(best_position);
       move_quarter_turn(best, vi, idx.v(target(best, tm)));
       ++repaired;
     }

@@ -54,7 +54,7 @@ struct Quad_relaxation_report
 /// `polygon_quality()`) and of their neighbours, one at a time, to the point of the input surface
 /// closest to the mean of its quad neighbours, where that makes its quads better: fewer folded
 /// corners, or as many and a larger smallest scaled Jacobian; where it does not and its quads
-/// fold, a compass search
+/// fold (or, after a round that unfolded nothing, for every candidate), a compass search
 /// (eight directions in the plane of its quads, steps from a quarter of the reach below down to a
 /// 32nd of it, each point taken to the closest surface point) looks for a better point. Such corners sit at cones of index
 /// +1 (valence 3) where the optimized map's first ring is uneven: one 90-degree sector of the
@@ -64,8 +64,9 @@ struct Quad_relaxation_report
 /// mannequin-devil.off's folds). Never
 /// moved: quad vertices on the boundary, inside sharp edges and at input vertices of a sharp
 /// edge (the feature curves stay where they are). A move is refused if the closest point is on
-/// a face whose normal makes more than 90 degrees with the sum of the (Newell) normals of the
-/// vertex's quads after the move (the other side of a thin part) or if it is farther from
+/// a face whose normal makes more than 90 degrees with the sum of the unit (Newell) normals of
+/// the vertex's quads after the move (the other side of a thin part; unit normals, so a small
+/// folded quad counts as much as a large one) or if it is farther from
 /// where the vertex was traced than the mean length of its quad edges there (the normal of the face the vertex was on is no
 /// guard: mannequin-devil.off's folded quads wrap thin spikes, and their vertices move across
 /// the tip). The mesh stays a valid polygon mesh (only
@@ -191,8 +192,13 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
     return a.folded < b.folded || (a.folded == b.folded && a.lowest > b.lowest);
   };
   std::vector<char> moved(nq, 0);
+  // the compass search is for the vertices of folded quads; after a round that left as many
+  // folded corners as before, for their neighbours too (room for the next round's moves:
+  // cheese.off kept 1 of 207 without)
+  bool widen = false;
   for(int round = 0; round < options.max_rounds && !folded.empty(); ++round)
   {
+    const std::size_t folded_at_start = r.folded_corners_after;
     r.rounds = round + 1;
     std::set<std::size_t> candidates;  // (sorted: the result does not depend on the face order)
     for(Qf f : folded)
@@ -230,14 +236,15 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
         sum = sum + (quads.point(w) - CGAL::ORIGIN);
         ++k;
       }
+      if(k == 0) continue;  // (no vertex of a face is isolated)
       bool improved = try_point(CGAL::ORIGIN + sum / double(k));
       // else, if one of its quads folds, a compass search on the surface: eight directions in
       // the tangent plane of the quads, steps from a quarter of the reach down to a 32nd, taking
       // the better point (horse's two cones of index 1 a tenth of a quad apart, whose quad folds
-      // over the ear, need it). Not for the unfolded neighbours: raising their smallest scaled
-      // Jacobian alone moved many and made the mean corner deviation worse (torus.obj 2.90 ->
-      // 2.97 degrees)
-      if(!improved && best.folded > 0)
+      // over the ear, need it). For the unfolded neighbours only once a round made no progress:
+      // raising their smallest scaled Jacobian from the first round on moved many and made the
+      // mean corner deviation worse (torus.obj 2.90 -> 2.97 degrees)
+      if(!improved && (best.folded > 0 || widen))
       {
         const Vector_3 n = best.normal;
         const double nn = n * n;
@@ -271,7 +278,8 @@ Quad_relaxation_report relax_folded_quads(const TriangleMesh& tm, EdgeIsSharpMap
         quads.point(v) = start;
     }
     r.folded_corners_after = count_folded();
-    if(accepted == 0) break;
+    if(accepted == 0 && widen) break;
+    widen = r.folded_corners_after >= folded_at_start;
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
