@@ -479,10 +479,10 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
   };
   for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
   {
-    // the quarter turns moved off one vertex go to neighbours spread around it (by the angle
-    // position of their edge), and to a neighbour that is not a cone before one that is: the
-    // centre of a fan has only cap-rim neighbours, and stacking them on one rim vertex made a
-    // cone of index 2 there
+    // the quarter turns moved off one vertex go, among neighbours of equal cost, to one whose
+    // index does not grow in magnitude, then to the one farthest (angle position of its edge)
+    // from those already chosen: the centre of a fan has only cap-rim neighbours, and stacking
+    // them on one rim vertex made a cone of index 2 there
     if(!(index_of[vi] > limit(vi))) continue;
     std::vector<double> moved_at;
     const auto v = idx.vertex_list[vi];
