@@ -572,6 +572,70 @@ TEST(Cross_field, lone_cone_pair_on_a_torus_is_cancelled)
   }
 }
 
+// merge_nearby_cones() turns the field by a quarter across each path edge and then spreads that
+// over the faces whose angle it may change: not those with a feature edge (their alignment is
+// exact). On an edge between two such faces the quarter turn stays a jump of the field against
+// its matching; two paths on one such edge made it 180 degrees: cheese.off at the pipeline's
+// quad-scale length (1.5 quad sizes of 1000 quads), nearly every face next to a feature edge,
+// merged 211 pairs along its feature curves and left 78 such edges, the layout's Poisson
+// targets folded there and two vertices wound a full turn wrong (design note 51). Now such an
+// edge takes one path at most: no edge between two fixed faces has its matching changed by a
+// half turn, and pairs are still merged (202 of the 211).
+TEST(Cross_field, merge_paths_cross_an_edge_between_fixed_faces_once)
+{
+  Mesh m;
+  std::string msg;
+  ASSERT_EQ(SSP::read_triangle_mesh(demo_dir + "/cheese.off", m, SSP::Read_options(), nullptr, &msg), SSP::OK) << msg;
+  auto sharp = m.add_property_map<Edge, bool>("e:sharp", false).first;
+  auto angle = m.add_property_map<Face, double>("f:angle", 0.).first;
+  auto matching = m.add_property_map<Edge, int>("e:matching", 0).first;
+  auto cone = m.add_property_map<Vertex, int>("v:cone", 0).first;
+  ASSERT_GT(SSP::detect_sharp_edges(m, 60., sharp), 0u);
+  SSP::Cross_field_options fo;
+  fo.align_to_features = true;
+  ASSERT_EQ(SSP::compute_cross_field(m, sharp, angle, fo), SSP::OK);
+  SSP::Cross_field_statistics st;
+  ASSERT_EQ(SSP::compute_matchings_and_cones(m, angle, matching, cone, &st, true, 2), SSP::OK);
+  std::vector<int> matching_before;
+  for(Edge e : edges(m)) matching_before.push_back(get(matching, e));
+  double area = 0.;
+  for(Face f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    area += std::sqrt(CGAL::squared_area(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m))));
+  }
+  SSP::Cone_merge_report mr;
+  ASSERT_EQ(SSP::merge_nearby_cones(m, angle, matching, cone, sharp, 0., &mr, 1.5 * std::sqrt(area / 1000.)), SSP::OK);
+  // the faces merge_nearby_cones() keeps: those with a feature edge (cheese.off is closed)
+  std::vector<char> fixed(num_faces(m), 0);
+  for(Edge e : edges(m))
+    if(get(sharp, e))
+      for(auto h : {halfedge(e, m), opposite(halfedge(e, m), m)}) fixed[std::size_t(face(h, m))] = 1;
+  std::size_t between_fixed = 0, quarter = 0, half = 0, i = 0;
+  for(Edge e : edges(m))
+  {
+    const int change = ((get(matching, e) - matching_before[i++]) % 4 + 4) % 4;
+    const auto h = halfedge(e, m);
+    if(!fixed[std::size_t(face(h, m))] || !fixed[std::size_t(face(opposite(h, m), m))]) continue;
+    ++between_fixed;
+    quarter += change == 1 || change == 3;
+    half += change == 2;
+  }
+  std::printf("[merge] cheese.off, features aligned: %zu -> %zu cones, %zu pairs; %zu edges between fixed faces, %zu with "
+              "the matching changed by a quarter turn, %zu by a half\n",
+              mr.cones_before, mr.cones_after, mr.merged_pairs, between_fixed, quarter, half);
+  EXPECT_GT(mr.merged_pairs, 100u);
+  EXPECT_GT(between_fixed, 10000u);
+  EXPECT_GT(quarter, 0u);
+  EXPECT_EQ(half, 0u);
+  // the index sum is kept, and the report counts the cones left
+  int sum = 0;
+  std::size_t cones = 0;
+  for(Vertex v : vertices(m)) { sum += get(cone, v); cones += get(cone, v) != 0; }
+  EXPECT_EQ(sum, st.index_sum);
+  EXPECT_EQ(cones, mr.cones_after);
+}
+
 // The post-processing of the curvature-aligned field (paper, Fig. 11): nearby cones of opposite
 // signs are cancelled, the index sum is kept, the result's matchings give back its cones, and no
 // pair within the distance is left (a second merge does nothing).

@@ -96,7 +96,7 @@ void expect_injective_layouts(const std::vector<std::string>& files)
     EXPECT_EQ(c.flipped_faces, 0u) << f;             // exact predicate
     EXPECT_LT(r.stats.seam_residual, 1e-12) << f;
     // cheese.off (genus 133, 1310 cones) too, since the stiffening of design note 42 (it had up
-    // to 20); with the options for quads it has some (QuadPipeline.WoundVerticesOfTheLayoutAreReported)
+    // to 20); with the options for quads too since note 51 (QuadPipeline.CheeseKeepsItsWindingsWithTheQuadOptions)
     EXPECT_EQ(c.angle_sum_failures, 0u) << f;
   }
 }
@@ -130,22 +130,46 @@ TEST(Initial_layout, shared_meshes_under_40k_faces)
 // (CGAL's demo data, 35k faces, 337 cones) unfolds the faces it folds on the way around the
 // wrong points: cones whose one-ring wraps a full turn short next to ordinary vertices wrapped
 // twice; with the default 0.01 it keeps every winding. Out of (0, 1): refused with a name.
+// Parameterization_report::wound_vertices is checked against the angle sums of the corner UVs
+// written (cheese.off with the options for quads, the mesh of that check before design note
+// 51, has no wound vertex now).
 TEST(Initial_layout, untangling_mu_keeps_the_windings)
 {
   Mesh m;
   ASSERT_EQ(SSP::read_triangle_mesh(ssp_test::demo_dir() + "/man.off", m), SSP::OK);
+  // the interior vertices of the written map whose UV angle sum is not the cone angle of
+  // "v:cone_index": what Parameterization_report::wound_vertices counts
+  std::size_t recounted = 0;
   auto run = [&](double mu, SSP::Parameterization_report& report) {
     Mesh copy = m;
     auto uv = copy.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
     SSP::Parameterization_options o;
     o.optimize = false;  // the foldover-free optimization keeps the layout's windings
     o.layout.untangling_mu = mu;
-    return SSP::parameterize(copy, uv, o, &report);
+    const SSP::Error_code code = SSP::parameterize(copy, uv, o, &report);
+    recounted = 0;
+    const auto cones = copy.property_map<Vertex, int>("v:cone_index");
+    if(code == SSP::OK && cones.second)
+      for(Vertex v : vertices(copy))
+      {
+        if(is_border(v, copy)) continue;
+        double sum = 0.;
+        for(auto h : CGAL::halfedges_around_target(v, copy))
+        {
+          const auto p = uv[h], a = uv[next(h, copy)], b = uv[prev(h, copy)];
+          const auto x = a - p, y = b - p;
+          sum += std::atan2(x.x() * y.y() - x.y() * y.x(), x * y);
+        }
+        recounted += std::abs(sum - 2. * M_PI * (1. - get(cones.first, v) / 4.)) > 1e-6;
+      }
+    return code;
   };
   SSP::Parameterization_report old_mu, new_mu;
   EXPECT_EQ(SSP::Initial_layout_options().untangling_mu, 0.01);
   ASSERT_EQ(run(0.1, old_mu), SSP::OK) << old_mu.message;
+  EXPECT_EQ(old_mu.wound_vertices, recounted);
   ASSERT_EQ(run(0.01, new_mu), SSP::OK) << new_mu.message;
+  EXPECT_EQ(recounted, 0u);
   std::printf("man.off: wound vertices %zu with mu 0.1 (%d untangling rounds), %zu with 0.01 (%d)\n", old_mu.wound_vertices,
               old_mu.layout.untangling_rounds, new_mu.wound_vertices, new_mu.layout.untangling_rounds);
   EXPECT_EQ(old_mu.flipped_faces, 0u);

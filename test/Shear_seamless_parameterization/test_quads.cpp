@@ -1675,14 +1675,15 @@ TEST(QuadPipeline, DemoArmadilloRingNeighboursOnDistinctGridPoints)
   EXPECT_EQ(coincident, 0u);
 }
 
-// Parameterization_report::wound_vertices counts the interior vertices whose UV angle sum is
-// not the field's cone angle: checked against the angle sums of the corner UVs the pipeline
-// wrote. cheese.off (genus 133) is the one mesh known to have such vertices, with the options
-// for quads (its nearby cone pairs cancelled, 956 cones left): the initial layout (Poisson,
-// stiffening, untangling) is flip-free there, but a cone and a nearby ordinary vertex trade a
-// full turn (2 wound vertices; 106 with Initial_layout_options::untangling_mu = 0.1). With the
-// default options (1310 cones) it has none.
-TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
+// cheese.off (genus 133, nearly every face next to a feature edge) with the options for quads:
+// its initial layout wound two vertices a full turn wrong (a -2 cone and an ordinary vertex
+// five edges away; 2 quad vertices with a valence other than their cone's) while
+// merge_nearby_cones() let two paths cross one edge between fixed faces (78 edges where the
+// field was 180 degrees off its matching). With one path per such edge (design note 51) the
+// layout keeps every winding; with the default options too. Counted from the corner UVs written
+// (Parameterization_report::wound_vertices is checked against such a count on man.off,
+// Initial_layout.untangling_mu_keeps_the_windings).
+TEST(QuadPipeline, CheeseKeepsItsWindingsWithTheQuadOptions)
 {
   Mesh m;
   read_demo("cheese.off", m);
@@ -1702,13 +1703,14 @@ TEST(QuadPipeline, WoundVerticesOfTheLayoutAreReported)
   const UV_map uv = corner_uv(merged);
   SSP::Parameterization_report report;
   ASSERT_EQ(SSP::parameterize(merged, uv, options, &report), SSP::OK) << report.message;
-  EXPECT_GT(report.field.merged_cone_pairs, 0u);
+  EXPECT_GT(report.field.merged_cone_pairs, 100u);
   EXPECT_EQ(report.flipped_faces, 0u);
-  EXPECT_GT(report.wound_vertices, 0u);
+  EXPECT_EQ(report.wound_vertices, 0u);
   ASSERT_TRUE((merged.property_map<vertex_descriptor, int>("v:cone_index").second));
-  EXPECT_EQ(report.wound_vertices, wound(merged, uv));
-  std::printf("cheese.off, options for quads: %zu cones, %zu wound vertices\n", report.field.cones, report.wound_vertices);
-  // the default options: none
+  EXPECT_EQ(wound(merged, uv), 0u);
+  std::printf("cheese.off, options for quads: %zu cones (%zu pairs merged), %zu wound vertices\n", report.field.cones,
+              report.field.merged_cone_pairs, report.wound_vertices);
+  // the default options
   SSP::Parameterization_options plain;
   plain.optimize = false;
   Mesh all = m;

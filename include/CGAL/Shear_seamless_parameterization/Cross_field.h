@@ -472,9 +472,13 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
       if(!is_border(h, tm)) s += geo.corner_angle[idx.h(h)];
     return s;
   };
+  // whether `index` at the interior vertex vi is that flat index 2
+  auto flat_index_two = [&](std::size_t vi, int index) {
+    return max_interior_index == 2 && index >= 2 && !is_border(idx.vertex_list[vi], tm) && angle_sum_at(vi) >= 1.5 * M_PI;
+  };
   auto limit = [&](std::size_t vi) {
     if(is_border(idx.vertex_list[vi], tm)) return 1;
-    if(max_interior_index == 2 && index_of[vi] >= 2 && angle_sum_at(vi) >= 1.5 * M_PI) return 1;
+    if(flat_index_two(vi, index_of[vi])) return 1;
     return max_interior_index;
   };
   for(std::size_t vi = 0; vi < idx.vertex_list.size(); ++vi)
@@ -507,9 +511,7 @@ Error_code compute_matchings_and_cones(const TriangleMesh& tm, FaceAngleMap face
         if(is_border(edge(h, tm), tm)) continue;
         const std::size_t wi = idx.v(target(h, tm));
         const int after = index_of[wi] + 1;
-        if(after > limit(wi) || (after == 2 && max_interior_index == 2 && !is_border(idx.vertex_list[wi], tm) &&
-                                 angle_sum_at(wi) >= 1.5 * M_PI))
-          continue;
+        if(after > limit(wi) || flat_index_two(wi, after)) continue;
         const int cost = std::abs(after) - std::abs(index_of[wi]) + (is_border(idx.vertex_list[wi], tm) ? 2 : 0);
         // angular distance to the edges already chosen (around the whole angle sum inside, along
         // the boundary's fan at a boundary vertex)
@@ -838,7 +840,9 @@ struct Cone_merge_report
 /// `compute_cross_field()`, `mu` = 0.01 (the quarter turn spreads over about ten faces around
 /// the path; away from it the field, and its curvature alignment, stay as they were), with the
 /// faces that have a boundary edge or an edge of `constrained_edge` fixed (boundary and feature
-/// alignment are kept exactly). The angles are then brought back
+/// alignment are kept exactly). On an edge between two fixed faces a path's quarter turn stays
+/// a jump of the field, so a path crosses such an edge only if no other path did (two would
+/// make the field and its matching differ by 180 degrees there). The angles are then brought back
 /// into `[-pi/4, pi/4]` with the matchings changed accordingly. Checked: the real index of
 /// every vertex (from the angle residuals, as `compute_cone_indices()` computes it) changes by
 /// the quarter turns moved to it. (Not that it equals `cone_index`: at a vertex whose angle
@@ -925,6 +929,28 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
   const double radius = (std::max)(distance * diagonal, length);
   if(!(radius > 0.) || r.cones_before < 2) return finish(OK);
   auto interior = [&](std::size_t vi) { return !is_border(idx.vertex_list[vi], tm); };
+  // the faces whose angles the correction below keeps: those with a boundary or constrained
+  // edge (the alignment is exact there)
+  std::vector<char> fixed(nf, 0);
+  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
+  {
+    const auto e = idx.edge_list[ei];
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const bool border = is_border(h, tm) || is_border(o, tm);
+    if(!border && !get(constrained_edge, e)) continue;
+    if(!is_border(h, tm)) fixed[idx.f(face(h, tm))] = 1;
+    if(!is_border(o, tm)) fixed[idx.f(face(o, tm))] = 1;
+  }
+  const std::vector<int> k_before = k;
+  // An edge between two fixed faces keeps the quarter turns of the paths across it as a jump
+  // of the field against its matching (the correction cannot spread them). One is a quarter
+  // turn; two make the field and its matching differ by 180 degrees, the two faces' Poisson
+  // targets fold against each other: cheese.off with the options for quads (its paths along
+  // the feature curves, nearly every face fixed) had 78 such edges, and its layout two vertices
+  // wound a full turn wrong. A path takes such an edge only if no earlier path did.
+  auto usable = [&](halfedge_descriptor h) {
+    return !fixed[idx.f(face(h, tm))] || !fixed[idx.f(face(opposite(h, tm), tm))] || k[idx.h(h)] == k_before[idx.h(h)];
+  };
 
   // Dijkstra over interior edges from `from`, up to `radius`; `pred` holds the halfedge into each vertex reached
   std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
@@ -947,7 +973,7 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
       reached.push_back(it.second);
       for(auto h : CGAL::halfedges_around_source(idx.vertex_list[it.second], tm))
       {
-        if(is_border(edge(h, tm), tm)) continue;
+        if(is_border(edge(h, tm), tm) || !usable(h)) continue;
         const std::size_t wi = idx.v(target(h, tm));
         const double d = it.first + geo.edge_length[idx.e(edge(h, tm))];
         if(d <= radius && d < dist[wi])
@@ -961,7 +987,6 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
     }
   };
   std::vector<std::size_t> reached;
-  const std::vector<int> k_before = k;
   bool changed = true;
   while(changed)
   {
@@ -1001,16 +1026,6 @@ Error_code merge_nearby_cones(const TriangleMesh& tm, FaceAngleMap face_angle, E
   if(r.merged_pairs == 0) return finish(OK);
 
   // the angles again, with the matchings fixed
-  std::vector<char> fixed(nf, 0);
-  for(std::size_t ei = 0; ei < idx.edge_list.size(); ++ei)
-  {
-    const auto e = idx.edge_list[ei];
-    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
-    const bool border = is_border(h, tm) || is_border(o, tm);
-    if(!border && !get(constrained_edge, e)) continue;
-    if(!is_border(h, tm)) fixed[idx.f(face(h, tm))] = 1;
-    if(!is_border(o, tm)) fixed[idx.f(face(o, tm))] = 1;
-  }
   std::vector<std::size_t> unknown(nf, std::size_t(-1));
   std::size_t nu = 0;
   for(std::size_t fi = 0; fi < nf; ++fi)
