@@ -577,8 +577,9 @@ TEST(Cross_field, lone_cone_pair_on_a_torus_is_cancelled)
 // exact). On an edge between two such faces the quarter turn stays a jump of the field against
 // its matching; two paths on one such edge made it 180 degrees: cheese.off at the pipeline's
 // quad-scale length (1.5 quad sizes of 1000 quads), nearly every face next to a feature edge,
-// merged 211 pairs along its feature curves and left 78 such edges, the layout's Poisson
-// targets folded there and two vertices wound a full turn wrong (design note 51). Now such an
+// merged 211 pairs along its feature curves and left 71 such edges with their matching changed
+// by a half turn (78 edges 180 degrees off), the layout's Poisson targets folded there and two
+// vertices wound a full turn wrong (design note 51). Now such an
 // edge takes one path at most: no edge between two fixed faces has its matching changed by a
 // half turn, and pairs are still merged (202 of the 211).
 TEST(Cross_field, merge_paths_cross_an_edge_between_fixed_faces_once)

@@ -57,7 +57,8 @@ struct Cross_field_options
   int power_iterations = 50;
   /// merge nearby cones (the post-processing of the paper's curvature-aligned fields, Fig. 11):
   /// pairs of interior cones of opposite signs closer than this distance (along mesh edges,
-  /// relative to the diagonal of the bounding box) are cancelled by `merge_nearby_cones()`,
+  /// relative to the diagonal of the bounding box; not along an edge between two feature- or
+  /// boundary-aligned faces that another pair's path took) are cancelled by `merge_nearby_cones()`,
   /// which the pipeline calls after `compute_matchings_and_cones()`; 0 (the default) switches
   /// it off. Meant for curvature-aligned fields, whose noise makes many close dipoles.
   double cone_merge_distance = 0.;
@@ -840,9 +841,12 @@ struct Cone_merge_report
 /// `compute_cross_field()`, `mu` = 0.01 (the quarter turn spreads over about ten faces around
 /// the path; away from it the field, and its curvature alignment, stay as they were), with the
 /// faces that have a boundary edge or an edge of `constrained_edge` fixed (boundary and feature
-/// alignment are kept exactly). On an edge between two fixed faces a path's quarter turn stays
-/// a jump of the field, so a path crosses such an edge only if no other path did (two would
-/// make the field and its matching differ by 180 degrees there). The angles are then brought back
+/// alignment are kept exactly). Along an edge between two fixed faces a path's quarter turn
+/// stays a jump of the field, so a path may run along such an edge only if no earlier path of
+/// the same call changed its matching (two in one direction would make the field and its
+/// matching differ by 180 degrees there; a second call starts afresh). The distances above are
+/// measured along the edges a path may take, so a pair may stay although its cones are closer
+/// (cheese.off at the quad scale: 202 of 211 pairs). The angles are then brought back
 /// into `[-pi/4, pi/4]` with the matchings changed accordingly. Checked: the real index of
 /// every vertex (from the angle residuals, as `compute_cone_indices()` computes it) changes by
 /// the quarter turns moved to it. (Not that it equals `cone_index`: at a vertex whose angle
