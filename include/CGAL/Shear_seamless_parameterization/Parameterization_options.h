@@ -135,9 +135,10 @@ struct Parameterization_report
   /// `2 pi (1 - index/4)` of the field but differs from it by whole turns (`check_layout()`'s
   /// `angle_sum_failures`): no face is flipped there, yet the map is not locally injective, the
   /// one-ring wraps around the vertex once more or once less than the field says (the foldover-free
-  /// optimization keeps what the initial layout made). 0 on the shared and the demo meshes, with
-  /// the default options and with those for quads (cheese.off had 2 with the latter, a cone and
-  /// an ordinary vertex nearby that traded a full turn, until design note 51); man.off with
+  /// optimization keeps what the initial layout made). 0 on the shared and the demo meshes with
+  /// the default options, and on the 28 shared meshes with those for quads (cheese.off had 2
+  /// there, a cone and an ordinary vertex nearby that traded a full turn, until design note
+  /// 51; the demo meshes were not all run with them); man.off with
   /// `Initial_layout_options::untangling_mu` = 0.1 has some (design note 47).
   std::size_t wound_vertices = 0;
   double seam_residual = 0.;            ///< of the final map
