@@ -12,10 +12,12 @@
 //                    [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
 //                    [--energy-tolerance T] [--gradient-tolerance T] [--free-scale] [--history]
 //                    [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]
-//                    [--shrink-cut-steps on|off] [--cg-injective-stop on|off]
+//                    [--shrink-cut-steps on|off] [--cg-injective-stop on|off] [--cg-negative-curvature F]
 // (the projection, growth, tolerances and --free-scale set Newton_options, for before/after
 // runs of the optimizer; --cg-preconditioner sets the preconditioner's projection of all problems,
-// scale invariant or not; --history prints every Newton iteration)
+// scale invariant or not; --cg-negative-curvature F sets cg_negative_curvature_extension, 0 off;
+// --history prints every Newton iteration, " nc" where the CG met negative curvature, "+" where
+// the step went along its extension)
 //
 // Default: every manifold mesh of ../shared/data/meshes with at most 40,000 faces (--large: all).
 
@@ -191,6 +193,7 @@ int main(int argc, char** argv)
     else if(a == "--injective-fraction") newton.injective_step_fraction = std::atof(value().c_str());
     else if(a == "--shrink-cut-steps") newton.shrink_cut_steps = value() == "on";
     else if(a == "--cg-injective-stop") newton.cg_stop_at_injective_bound = value() == "on";
+    else if(a == "--cg-negative-curvature") newton.cg_negative_curvature_extension = std::atof(value().c_str());
     else if(a == "--history") history = true;
     else if(a == "--free-scale") newton.fix_scale = false;
     else if(a == "--max-step-growth") newton.max_step_growth = std::atof(value().c_str());
@@ -215,7 +218,7 @@ int main(int argc, char** argv)
                    "                        [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G] [--energy-tolerance T]\n"
                    "                        [--gradient-tolerance T] [--free-scale] [--history]\n"
                    "                        [--cg-preconditioner clamp|absolute|adaptive] [--injective-fraction F]\n"
-                   "                        [--shrink-cut-steps on|off] [--cg-injective-stop on|off]\n";
+                   "                        [--shrink-cut-steps on|off] [--cg-injective-stop on|off] [--cg-negative-curvature F]\n";
       return EXIT_SUCCESS;
     }
     else meshes.push_back(a);
@@ -311,7 +314,7 @@ int main(int argc, char** argv)
           std::cerr << "  " << c.name << " it " << h.iteration << ": E " << std::setprecision(12) << h.energy << std::setprecision(4)
                     << " |g| " << h.gradient_norm << " step " << h.step << " max_step " << h.max_step << " decrement "
                     << h.newton_decrement << " ratio " << h.model_ratio << (h.exact_hessian ? " exact" : (h.exact_hessian_tried ? " exact-failed" : ""))
-                    << (h.absolute_projection ? " abs" : "") << (h.cg_iterations ? " cg " + std::to_string(h.cg_iterations) : "") << (h.cg_stopped_at_injective_bound ? " (bound)" : "") << "\n";
+                    << (h.absolute_projection ? " abs" : "") << (h.cg_iterations ? " cg " + std::to_string(h.cg_iterations) : "") << (h.cg_stopped_at_injective_bound ? " (bound)" : "") << (h.cg_negative_curvature ? " nc" : "") << (h.negative_curvature_step ? "+" : "") << "\n";
       results[c.name] = x;
       distortions[c.name] = rep.distortion;
       std::cerr << r.model << " (" << r.faces << " faces, " << r.cones << " cones, init " << fixed(r.init, 2) << " s) "

@@ -1049,6 +1049,8 @@ TEST(Newton_convergence, pipeline_defaults)
   EXPECT_TRUE(o.newton.cg_stop_at_injective_bound);
   EXPECT_EQ(n.max_step_growth, 1.);
   EXPECT_FALSE(n.shrink_cut_steps);
+  EXPECT_EQ(o.newton.cg_negative_curvature_extension, 4.);
+  EXPECT_EQ(n.cg_negative_curvature_extension, 0.);  // off
 }
 
 namespace {
@@ -1129,9 +1131,9 @@ TEST(Newton_convergence, shrink_cut_steps)
 // (the torus's CG never meets the bound). The option only evaluates bounds, so up to the first
 // iteration whose CG it stops the two runs are the same (energies and CG iterations); there the
 // run with it did fewer CG iterations (the one without took the iterate it refused) and says
-// so; the run without it never says so. Both end at a minimum with no flipped face (measured:
-// 22 iterations to E 2.13210 with it, 23 to 2.13219 without; in the pipeline, on the feature
-// iso-lines' subspace, 17 against 21 to the same energy).
+// so; the run without it never says so. Both end at a minimum with no flipped face (measured
+// before the pipeline's cg_negative_curvature_extension, on in both runs now: 22 iterations to
+// E 2.13210 with it, 23 to 2.13219 without; with the extension 22 and 27).
 TEST(Newton_convergence, cg_stop_at_injective_bound)
 {
   Convergence_start s;
@@ -1161,6 +1163,47 @@ TEST(Newton_convergence, cg_stop_at_injective_bound)
   EXPECT_NEAR(on.final_energy, off.final_energy, 1e-4 * off.final_energy);
   std::cout << "couplingdown MIPS + shear: " << on.iterations << " iterations with cg_stop_at_injective_bound (" << stops
             << " CG stops at the bound, the first in iteration " << first + 1 << "), " << off.iterations << " without\n";
+}
+
+// Newton_options::cg_negative_curvature_extension (the pipeline's 4): MIPS + shear on
+// couplingdown.off, whose conjugate gradients stop at negative curvature in most iterations.
+// The option adds a second direction and keeps the lower of the two line searches, so up to the
+// first iteration that takes it the two runs are the same; there the run with it is lower;
+// without it no step is taken along an extension. Both end at the same minimum with no flipped
+// face (measured: 22 iterations with it, 2 of them along the extension, the first in iteration
+// 14; 26 without; in the pipeline, on the feature iso-lines' subspace, 15 against 18).
+TEST(Newton_convergence, cg_negative_curvature_extension)
+{
+  Convergence_start s;
+  ASSERT_TRUE(s.build(std::string(SSP_DEMO_MESH_DIR) + "/couplingdown.off"));
+  auto run = [&](double extension) {
+    return run_pipeline_mips_shear(s, [&](SSP::Newton_options& o) { o.cg_negative_curvature_extension = extension; });
+  };
+  const SSP::Newton_report on = run(4.), off = run(0.);
+  int negative = 0;
+  for(const SSP::Newton_iteration& it : off.history)
+  {
+    EXPECT_FALSE(it.negative_curvature_step);
+    negative += it.cg_negative_curvature;
+  }
+  EXPECT_GT(negative, 0);  // else the option could not act
+  std::size_t first = on.history.size();
+  int taken = 0;
+  for(std::size_t k = 0; k < on.history.size(); ++k)
+    if(on.history[k].negative_curvature_step)
+    {
+      ++taken;
+      first = (std::min)(first, k);
+      EXPECT_TRUE(on.history[k].cg_negative_curvature);
+    }
+  ASSERT_LT(first, on.history.size());
+  ASSERT_LT(first, off.history.size());
+  for(std::size_t k = 0; k < first; ++k) EXPECT_EQ(on.history[k].energy, off.history[k].energy) << "iteration " << k + 1;
+  EXPECT_LT(on.history[first].energy, off.history[first].energy);
+  EXPECT_NEAR(on.final_energy, off.final_energy, 1e-5 * off.final_energy);
+  std::cout << "couplingdown MIPS + shear: " << on.iterations << " iterations with cg_negative_curvature_extension 4 ("
+            << taken << " steps along the extension, the first in iteration " << first + 1 << "), " << off.iterations
+            << " without (CG at negative curvature in " << negative << ")\n";
 }
 
 // The symbolic pattern of the lower triangle of N^T P N is the structure of |N|^T |P| |N|, with

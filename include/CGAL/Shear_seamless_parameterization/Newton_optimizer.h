@@ -246,6 +246,19 @@ struct Newton_options
   /// decreasing (`backtracking_line_search()`'s `shrink_while_lower`): a barrier energy rises
   /// steeply near the bound, and the first acceptable step can be far above the lowest one
   bool shrink_cut_steps = false;
+  /// with `Hessian_projection::Preconditioned_exact`, when larger than 1: where the conjugate
+  /// gradients meet negative curvature of the exact Hessian after their first iteration (at
+  /// iterate `x`, along the search direction `d`), a second direction goes on from `x` along
+  /// `d` to `|x + tau d| = cg_negative_curvature_extension |x|` (the exact model decreases
+  /// without bound along `d`: Steihaug's step to the boundary of a trust region of that
+  /// radius); the line search runs along both and the iteration keeps the lower energy
+  /// (`Newton_iteration::negative_curvature_step`). The slow tails of the pipeline's runs are
+  /// iterations whose CG stopped at negative curvature after one iteration: the step along the
+  /// projected direction alone then moves little along the directions where the energy bends
+  /// down. Measured on the 28 shared meshes from the pipeline's start (design note 52, factor 4):
+  /// iso + shear median 10 -> 9, max 28 -> 20 iterations; MIPS + shear max 53 -> 46, 403 -> 377 in
+  /// all. Costs a second line search in such iterations. 0 (the default): off
+  double cg_negative_curvature_extension = 0.;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -276,6 +289,12 @@ struct Newton_iteration
   /// whether the conjugate gradients stopped before an iterate whose full step the injective
   /// bound cut more than the previous one's (`Newton_options::cg_stop_at_injective_bound`)
   bool cg_stopped_at_injective_bound = false;
+  /// whether the conjugate gradients stopped at negative curvature of the exact Hessian
+  bool cg_negative_curvature = false;
+  /// whether the step went along the direction extended along that negative curvature (it
+  /// ended lower than the CG iterate's; `Newton_options::cg_negative_curvature_extension`);
+  /// `newton_decrement` stays that of the CG iterate
+  bool negative_curvature_step = false;
 };
 
 /// \ingroup PkgShearSeamlessParameterizationOptimizer
@@ -482,7 +501,7 @@ public:
       auto t0 = Clock::now();
       rec.absolute_projection = absolute;
       const Eigenvalue_filter filter = absolute ? Eigenvalue_filter::Absolute : Eigenvalue_filter::Clamp;
-      Eigen::VectorXd p;
+      Eigen::VectorXd p, extended;  // extended: see Newton_options::cg_negative_curvature_extension
       auto solve = [&]() { return active != nullptr ? block.solve(H, g, p) : (m_solver.factorize(H) && m_solver.solve(-g, p)); };
       bool ok = false;
       double exact_solve_seconds = 0.;
@@ -543,12 +562,14 @@ public:
           const double uncut = 1. / m_options.injective_step_fraction;
           rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian,
                                                 [&](const Eigen::VectorXd& d) { return problem.max_step(y, d, uncut); }, uncut,
-                                                &rec.cg_stopped_at_injective_bound);
+                                                &rec.cg_stopped_at_injective_bound, &rec.cg_negative_curvature, &extended);
         }
         else
-          rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian);
+          rec.cg_iterations = preconditioned_cg(H_exact, g, eta, p, rec.exact_hessian, {}, 1., nullptr,
+                                                &rec.cg_negative_curvature, &extended);
         times.solve_seconds += seconds(t1) - hessian_part;
       }
+      // (the observer sees the CG iterate, not the extension along negative curvature)
       if(m_direction_observer) m_direction_observer(y, g, p);
       t0 = Clock::now();
       double t = 1.;
@@ -558,12 +579,36 @@ public:
         rec.max_step = problem.max_step(y, p, std::numeric_limits<double>::infinity());
         t = (std::min)(1., m_options.injective_step_fraction * rec.max_step);
       }
-      const double slope = g.dot(p);
+      double slope = g.dot(p);
       rec.newton_decrement = -slope;
-      const Line_search_result ls = backtracking_line_search(
+      Line_search_result ls = backtracking_line_search(
           problem, y, p, e, slope, t, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
           m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity(),
           m_options.shrink_cut_steps && m_options.foldover_free && t < 1.);
+      if(refine && extended.size() == p.size() && g.dot(extended) < 0.)
+      {
+        // the direction extended along the negative curvature the CG met: kept if lower
+        const Eigen::VectorXd& q = extended;
+        double tq = 1., bq = std::numeric_limits<double>::infinity();
+        if(m_options.foldover_free)
+        {
+          bq = problem.max_step(y, q, std::numeric_limits<double>::infinity());
+          tq = (std::min)(1., m_options.injective_step_fraction * bq);
+        }
+        const double sq = g.dot(q);
+        const Line_search_result lq = backtracking_line_search(
+            problem, y, q, e, sq, tq, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
+            m_options.foldover_free ? m_options.injective_step_fraction * bq : std::numeric_limits<double>::infinity(),
+            m_options.shrink_cut_steps && m_options.foldover_free && tq < 1.);
+        if(lq.accepted && (!ls.accepted || lq.energy < ls.energy))
+        {
+          ls = lq;
+          p = q;
+          slope = sq;
+          rec.max_step = bq;
+          rec.negative_curvature_step = true;
+        }
+      }
       times.line_search_seconds = seconds(t0);
       if(!ls.accepted) { set_stop(report, Newton_stop::Line_search, "line search found no decrease"); break; }
       t = ls.step;
@@ -626,9 +671,11 @@ private:
   int preconditioned_cg(const Eigen::SparseMatrix<double>& H_exact, const Eigen::VectorXd& g, double eta,
                         Eigen::VectorXd& p, bool& converged,
                         const std::function<double(const Eigen::VectorXd&)>& injective_bound = {}, double uncut = 1.,
-                        bool* stopped_at_bound = nullptr)
+                        bool* stopped_at_bound = nullptr, bool* negative_curvature = nullptr,
+                        Eigen::VectorXd* extended = nullptr)
   {
     converged = false;
+    if(extended != nullptr) extended->resize(0);
     const double g_norm = g.norm();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size()), r = -g, z = p, d = z, q;
     double rz = r.dot(z);
@@ -641,7 +688,22 @@ private:
       const double kappa = d.dot(q);
       if(!(kappa > 0.) || !(rz > 0.))
       {
+        if(negative_curvature != nullptr) *negative_curvature = true;
         if(k == 0) return 0;  // negative curvature along the clamped direction: keep it
+        const double c = m_options.cg_negative_curvature_extension;
+        if(extended != nullptr && c > 1. && rz > 0.)
+        {
+          // the model's slope along d at x is -r.d = -r.z < 0 and its curvature d.H d <= 0: it
+          // decreases without bound along d. Steihaug's step to a trust region's boundary, the
+          // radius c |x|: the positive root of |x + tau d|^2 = c^2 |x|^2
+          const double dd = d.squaredNorm(), xd = x.dot(d), xx = x.squaredNorm();
+          const double disc = xd * xd + dd * xx * (c * c - 1.);
+          if(dd > 0. && disc >= 0.)
+          {
+            const double tau = (-xd + std::sqrt(disc)) / dd;
+            if(tau > 0. && std::isfinite(tau)) *extended = x + tau * d;
+          }
+        }
         break;
       }
       const double alpha = rz / kappa;

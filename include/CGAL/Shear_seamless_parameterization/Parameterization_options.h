@@ -76,14 +76,17 @@ struct Parameterization_options
   bool optimize = true;             ///< false: stop after the initial layout
   Cross_field_options field;        ///< cross field options
   Initial_layout_options layout;    ///< initial layout options
-  /// optimizer options; the pipeline changes four defaults: `energy_tolerance` 1e-6,
+  /// optimizer options; the pipeline changes six defaults: `energy_tolerance` 1e-6,
   /// `projection` `Preconditioned_exact` and `max_step_growth` 16 (measured on the shared
   /// meshes: 2-5x fewer iterations to the same energy than projected Newton with clamped
   /// eigenvalues, issue 12); with it, the preconditioner is projected with absolute eigenvalues
   /// for the scale-invariant energies (MIPS, smoothness) and clamped for symmetric Dirichlet
   /// (`Newton_options::scale_invariant_cg_preconditioner`, `cg_preconditioner`); and
   /// `shrink_cut_steps` (a step cut by the injective bound is halved on while the energy
-  /// decreases: on 22 shared meshes, max iterations 32 -> 29 iso + shear, 47 -> 42 MIPS + shear)
+  /// decreases: on 22 shared meshes, max iterations 32 -> 29 iso + shear, 47 -> 42 MIPS + shear);
+  /// and `cg_negative_curvature_extension` 4 (a second direction along the negative curvature
+  /// the conjugate gradients meet: on the 28 shared meshes, max iterations 28 -> 20 iso + shear,
+  /// 53 -> 46 MIPS + shear)
   Newton_options newton;
   /// called after every Newton iteration (may be empty); return false to stop
   std::function<bool(const Newton_iteration&)> progress;
@@ -106,6 +109,7 @@ struct Parameterization_options
     newton.projection = Hessian_projection::Preconditioned_exact;
     newton.max_step_growth = 16.;
     newton.shrink_cut_steps = true;
+    newton.cg_negative_curvature_extension = 4.;
   }
 };
 
