@@ -246,7 +246,8 @@ struct Newton_options
   /// decreasing (`backtracking_line_search()`'s `shrink_while_lower`): a barrier energy rises
   /// steeply near the bound, and the first acceptable step can be far above the lowest one
   bool shrink_cut_steps = false;
-  /// with `Hessian_projection::Preconditioned_exact`, when larger than 1: where the conjugate
+  /// with `Hessian_projection::Preconditioned_exact` (the whole system: not in the untangling's
+  /// active-set block solves, which do no conjugate gradients), when larger than 1: where the conjugate
   /// gradients meet negative curvature of the exact Hessian after their first iteration (at
   /// iterate `x`, along the search direction `d`), a second direction goes on from `x` along
   /// `d` to `|x + tau d| = cg_negative_curvature_extension |x|` (the exact model decreases
@@ -289,7 +290,8 @@ struct Newton_iteration
   /// whether the conjugate gradients stopped before an iterate whose full step the injective
   /// bound cut more than the previous one's (`Newton_options::cg_stop_at_injective_bound`)
   bool cg_stopped_at_injective_bound = false;
-  /// whether the conjugate gradients stopped at negative curvature of the exact Hessian
+  /// whether the conjugate gradients stopped at negative (or zero) curvature of the exact
+  /// Hessian, in their first iteration (the step is then the projected direction) or later
   bool cg_negative_curvature = false;
   /// whether the step went along the direction extended along that negative curvature (it
   /// ended lower than the CG iterate's; `Newton_options::cg_negative_curvature_extension`);
@@ -581,6 +583,7 @@ public:
       }
       double slope = g.dot(p);
       rec.newton_decrement = -slope;
+      double extension_curvature = std::numeric_limits<double>::quiet_NaN();  // set if the extension is taken
       Line_search_result ls = backtracking_line_search(
           problem, y, p, e, slope, t, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
           m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity(),
@@ -607,6 +610,9 @@ public:
           slope = sq;
           rec.max_step = bq;
           rec.negative_curvature_step = true;
+          // q^T H q for the model ratio: along q the exact Hessian's curvature is not -g^T q
+          // (the CG iterates' property the ratio's formula assumes)
+          extension_curvature = q.dot(H_exact.template selfadjointView<Eigen::Lower>() * q);
         }
       }
       times.line_search_seconds = seconds(t0);
@@ -617,7 +623,10 @@ public:
       y += t * p;
       rec.step = t;
       rec.energy = e_new;
-      const double predicted = -t * slope * (1. - 0.5 * t);
+      // the quadratic model's decrease for t p: -t g^T p - t^2 p^T H p / 2, with p^T H p = -g^T p
+      // for a Newton or CG direction
+      const double predicted = rec.negative_curvature_step ? -t * slope - 0.5 * t * t * extension_curvature
+                                                           : -t * slope * (1. - 0.5 * t);
       rec.model_ratio = predicted > 0. ? (e - e_new) / predicted : 0.;
       if(factorized == Hessian_projection::Adaptive)
         absolute = !(rec.model_ratio >= m_options.adaptive_projection_ratio);
@@ -688,7 +697,7 @@ private:
       const double kappa = d.dot(q);
       if(!(kappa > 0.) || !(rz > 0.))
       {
-        if(negative_curvature != nullptr) *negative_curvature = true;
+        if(negative_curvature != nullptr && !(kappa > 0.)) *negative_curvature = true;
         if(k == 0) return 0;  // negative curvature along the clamped direction: keep it
         const double c = m_options.cg_negative_curvature_extension;
         if(extended != nullptr && c > 1. && rz > 0.)
