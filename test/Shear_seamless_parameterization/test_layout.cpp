@@ -887,7 +887,11 @@ TEST(Parameterize, result_does_not_depend_on_scale_or_position)
 
 // compute_seamless_start() returns the layout in the units of the mesh: a problem built on
 // the mesh (as the benchmark of the tables does) has the same energy at any scale, and
-// optimize_and_measure() then does the same iterations
+// optimize_and_measure() then does the same iterations to the same minimum. The starts differ
+// by round-off (1e-9 relative), which the pipeline's Newton amplifies where it chooses between
+// two directions (cg_negative_curvature_extension, design note 52: at 1e-80 the CG meets
+// negative curvature in iteration 2, at 1 it stops at the injective bound): measured, final
+// energies within 2e-8 and theta within 6e-5 relative
 TEST(Parameterize, seamless_start_is_in_the_units_of_the_mesh)
 {
   Mesh original;
@@ -913,7 +917,8 @@ TEST(Parameterize, seamless_start_is_in_the_units_of_the_mesh)
     EXPECT_TRUE(same_number(r.newton.initial_energy, reports[0].newton.initial_energy, 1e-9));
     EXPECT_EQ(r.newton.iterations, reports[0].newton.iterations);
     EXPECT_EQ(r.newton.stop, reports[0].newton.stop);
-    EXPECT_TRUE(same_number(r.distortion.theta_stats.mean, reports[0].distortion.theta_stats.mean, 1e-6));
+    EXPECT_TRUE(same_number(r.newton.final_energy, reports[0].newton.final_energy, 1e-6));
+    EXPECT_TRUE(same_number(r.distortion.theta_stats.mean, reports[0].distortion.theta_stats.mean, 1e-4));
   }
 }
 

@@ -700,16 +700,23 @@ private:
         if(negative_curvature != nullptr && !(kappa > 0.)) *negative_curvature = true;
         if(k == 0) return 0;  // negative curvature along the clamped direction: keep it
         const double c = m_options.cg_negative_curvature_extension;
-        if(extended != nullptr && c > 1. && rz > 0.)
+        // only a clearly negative curvature: d.H d below -1% of d's preconditioner norm r.z (the
+        // projected Hessian's curvature along d, about): a curvature near 0 flips its sign with
+        // round-off, and the extension would act on noise (measured on the 28 shared meshes:
+        // iterations as without the guard but for one, cheese MIPS + shear 46 -> 47)
+        if(extended != nullptr && c > 1. && rz > 0. && kappa < -1e-2 * rz)
         {
           // the model's slope along d at x is -r.d = -r.z < 0 and its curvature d.H d <= 0: it
           // decreases without bound along d. Steihaug's step to a trust region's boundary, the
-          // radius c |x|: the positive root of |x + tau d|^2 = c^2 |x|^2
-          const double dd = d.squaredNorm(), xd = x.dot(d), xx = x.squaredNorm();
-          const double disc = xd * xd + dd * xx * (c * c - 1.);
-          if(dd > 0. && disc >= 0.)
+          // radius c |x|: |x + tau d| = c |x|, i.e. with tau = s |x| / |d| and the unit vectors
+          // u, v of x, d: s^2 + 2 (u.v) s + 1 - c^2 = 0 (in unit vectors: the squares of a mesh
+          // in units of 1e-80 or 1e80 would underflow or overflow)
+          const double nx = x.norm(), nd = d.norm();
+          if(nx > 0. && nd > 0. && std::isfinite(nx) && std::isfinite(nd))
           {
-            const double tau = (-xd + std::sqrt(disc)) / dd;
+            const double uv = x.dot(d) / (nx * nd);
+            const double s = -uv + std::sqrt(uv * uv + c * c - 1.);
+            const double tau = s * (nx / nd);
             if(tau > 0. && std::isfinite(tau)) *extended = x + tau * d;
           }
         }
