@@ -1133,7 +1133,7 @@ TEST(Newton_convergence, shrink_cut_steps)
 // run with it did fewer CG iterations (the one without took the iterate it refused) and says
 // so; the run without it never says so. Both end at a minimum with no flipped face (measured
 // before the pipeline's cg_negative_curvature_extension, on in both runs now: 22 iterations to
-// E 2.13210 with it, 23 to 2.13219 without; with the extension 22 and 27).
+// E 2.13210 with it, 23 to 2.13219 without; with the extension 23 and 27).
 TEST(Newton_convergence, cg_stop_at_injective_bound)
 {
   Convergence_start s;
@@ -1170,8 +1170,8 @@ TEST(Newton_convergence, cg_stop_at_injective_bound)
 // The option adds a second direction and keeps the lower of the two line searches, so up to the
 // first iteration that takes it the two runs are the same; there the run with it is lower;
 // without it no step is taken along an extension. Both end at the same minimum with no flipped
-// face (measured: 22 iterations with it, 2 of them along the extension, the first in iteration
-// 14; 26 without; in the pipeline, on the feature iso-lines' subspace, 15 against 18).
+// face (measured: 23 iterations with it, 3 of them along the extension, the first in iteration
+// 15; 26 without; in the pipeline, on the feature iso-lines' subspace, 15 against 18).
 TEST(Newton_convergence, cg_negative_curvature_extension)
 {
   Convergence_start s;

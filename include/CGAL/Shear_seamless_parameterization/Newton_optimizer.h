@@ -257,7 +257,7 @@ struct Newton_options
   /// iterations whose CG stopped at negative curvature after one iteration: the step along the
   /// projected direction alone then moves little along the directions where the energy bends
   /// down. Measured on the 28 shared meshes from the pipeline's start (design note 52, factor 4):
-  /// iso + shear median 10 -> 9, max 28 -> 20 iterations; MIPS + shear max 53 -> 46, 403 -> 377 in
+  /// iso + shear median 10 -> 9, max 28 -> 20 iterations; MIPS + shear max 53 -> 47, 403 -> 378 in
   /// all. Costs a second line search in such iterations. 0 (the default): off
   double cg_negative_curvature_extension = 0.;
 };

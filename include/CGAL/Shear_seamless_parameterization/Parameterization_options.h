@@ -86,7 +86,7 @@ struct Parameterization_options
   /// decreases: on 22 shared meshes, max iterations 32 -> 29 iso + shear, 47 -> 42 MIPS + shear);
   /// and `cg_negative_curvature_extension` 4 (a second direction along the negative curvature
   /// the conjugate gradients meet: on the 28 shared meshes, max iterations 28 -> 20 iso + shear,
-  /// 53 -> 46 MIPS + shear)
+  /// 53 -> 47 MIPS + shear)
   Newton_options newton;
   /// called after every Newton iteration (may be empty); return false to stop
   std::function<bool(const Newton_iteration&)> progress;
