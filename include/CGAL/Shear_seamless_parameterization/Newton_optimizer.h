@@ -574,50 +574,40 @@ public:
       // (the observer sees the CG iterate, not the extension along negative curvature)
       if(m_direction_observer) m_direction_observer(y, g, p);
       t0 = Clock::now();
-      double t = 1.;
-      rec.max_step = std::numeric_limits<double>::infinity();
-      if(m_options.foldover_free)
-      {
-        rec.max_step = problem.max_step(y, p, std::numeric_limits<double>::infinity());
-        t = (std::min)(1., m_options.injective_step_fraction * rec.max_step);
-      }
+      // the foldover-free line search along a direction d: its injective bound and the result
+      auto search = [&](const Eigen::VectorXd& d, double& bound) {
+        const double inf = std::numeric_limits<double>::infinity();
+        bound = m_options.foldover_free ? problem.max_step(y, d, inf) : inf;
+        const double t_first = m_options.foldover_free ? (std::min)(1., m_options.injective_step_fraction * bound) : 1.;
+        return backtracking_line_search(problem, y, d, e, g.dot(d), t_first, m_options.armijo, m_options.max_backtracks,
+                                        m_options.max_step_growth,
+                                        m_options.foldover_free ? m_options.injective_step_fraction * bound : inf,
+                                        m_options.shrink_cut_steps && m_options.foldover_free && t_first < 1.);
+      };
       double slope = g.dot(p);
       rec.newton_decrement = -slope;
       double extension_curvature = std::numeric_limits<double>::quiet_NaN();  // set if the extension is taken
-      Line_search_result ls = backtracking_line_search(
-          problem, y, p, e, slope, t, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
-          m_options.foldover_free ? m_options.injective_step_fraction * rec.max_step : std::numeric_limits<double>::infinity(),
-          m_options.shrink_cut_steps && m_options.foldover_free && t < 1.);
+      Line_search_result ls = search(p, rec.max_step);
       if(refine && extended.size() == p.size() && g.dot(extended) < 0.)
       {
         // the direction extended along the negative curvature the CG met: kept if lower
-        const Eigen::VectorXd& q = extended;
-        double tq = 1., bq = std::numeric_limits<double>::infinity();
-        if(m_options.foldover_free)
-        {
-          bq = problem.max_step(y, q, std::numeric_limits<double>::infinity());
-          tq = (std::min)(1., m_options.injective_step_fraction * bq);
-        }
-        const double sq = g.dot(q);
-        const Line_search_result lq = backtracking_line_search(
-            problem, y, q, e, sq, tq, m_options.armijo, m_options.max_backtracks, m_options.max_step_growth,
-            m_options.foldover_free ? m_options.injective_step_fraction * bq : std::numeric_limits<double>::infinity(),
-            m_options.shrink_cut_steps && m_options.foldover_free && tq < 1.);
+        double bound = 0.;
+        const Line_search_result lq = search(extended, bound);
         if(lq.accepted && (!ls.accepted || lq.energy < ls.energy))
         {
           ls = lq;
-          p = q;
-          slope = sq;
-          rec.max_step = bq;
+          p = extended;
+          slope = g.dot(p);
+          rec.max_step = bound;
           rec.negative_curvature_step = true;
-          // q^T H q for the model ratio: along q the exact Hessian's curvature is not -g^T q
-          // (the CG iterates' property the ratio's formula assumes)
-          extension_curvature = q.dot(H_exact.template selfadjointView<Eigen::Lower>() * q);
+          // p^T H p for the model ratio: along the extension the exact Hessian's curvature is
+          // not -g^T p (the CG iterates' property the ratio's formula assumes)
+          extension_curvature = p.dot(H_exact.template selfadjointView<Eigen::Lower>() * p);
         }
       }
       times.line_search_seconds = seconds(t0);
       if(!ls.accepted) { set_stop(report, Newton_stop::Line_search, "line search found no decrease"); break; }
-      t = ls.step;
+      const double t = ls.step;
       const double e_new = ls.energy;
       const double y_norm = problem.change_norm(y), step_norm = problem.change_norm(p);
       y += t * p;
