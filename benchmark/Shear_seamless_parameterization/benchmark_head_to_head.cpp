@@ -14,6 +14,11 @@
 //                          [--max-iterations N] [--csv FILE] [--sequential]
 //                          [--target-energy E] [--gap G] [--no-target]
 //                          [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]
+//                          [--shrink-cut-steps on|off] [--cg-negative-curvature F]
+//
+// The Newton options are the pipeline's (Parameterization_options::newton: CG on the exact
+// Hessian, step growth 16, cut steps shrunk, the negative-curvature extension 4), with the
+// iteration limit 100 and the energy tolerance 1e-9; the flags set them one by one.
 //
 // Default: camelhead.off subdivided once (Loop) = 90,816 triangles, the reference mesh,
 // and the package's Default_solver_traits (the pipeline's: CHOLMOD with METIS from 8000
@@ -24,6 +29,7 @@
 #include <CGAL/Shear_seamless_parameterization/Energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Shear_seamless_parameterization/Energies/Weighted_sum.h>
 #include <CGAL/Shear_seamless_parameterization/Newton_optimizer.h>
+#include <CGAL/Shear_seamless_parameterization/Parameterization_options.h>
 #include <CGAL/Shear_seamless_parameterization/reuse_freed_memory.h>
 
 #include <chrono>
@@ -139,11 +145,10 @@ int main(int argc, char** argv)
   int subdivide = -1;
   bool sequential = false;
   Run_settings settings;
+  // the pipeline's settings (it ran with its own, without the extension, until session 28)
+  settings.newton = SSP::Parameterization_options().newton;
   settings.newton.max_iterations = 100;
   settings.newton.energy_tolerance = 1e-9;
-  // the pipeline's settings (Parameterization_options): CG on the exact Hessian, step growth
-  settings.newton.projection = SSP::Hessian_projection::Preconditioned_exact;
-  settings.newton.max_step_growth = 16.;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -158,6 +163,13 @@ int main(int argc, char** argv)
     else if(a == "--gap") settings.gap = std::atof(value().c_str());
     else if(a == "--no-target") settings.no_target = true;
     else if(a == "--max-step-growth") settings.newton.max_step_growth = std::atof(value().c_str());
+    else if(a == "--cg-negative-curvature") settings.newton.cg_negative_curvature_extension = std::atof(value().c_str());
+    else if(a == "--shrink-cut-steps")
+    {
+      const std::string v = value();
+      if(v != "on" && v != "off") { std::cerr << "error: --shrink-cut-steps takes on or off\n"; return EXIT_FAILURE; }
+      settings.newton.shrink_cut_steps = v == "on";
+    }
     else if(a == "--projection")
     {
       const std::string v = value();
@@ -175,7 +187,8 @@ int main(int argc, char** argv)
       std::cout << "usage: benchmark_head_to_head [MESH] [--subdivide N] [--solver default|ldlt|llt|cholmod|cholmod-metis|cholmod-amd]\n"
                    "                              [--max-iterations N] [--csv FILE] [--sequential]\n"
                    "                              [--target-energy E] [--gap G] [--no-target]\n"
-                   "                              [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]\n";
+                   "                              [--projection clamp|absolute|adaptive|exact|pcg] [--max-step-growth G]\n"
+                   "                              [--shrink-cut-steps on|off] [--cg-negative-curvature F]\n";
       return EXIT_SUCCESS;
     }
     else input = a;

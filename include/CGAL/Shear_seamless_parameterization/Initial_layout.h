@@ -136,6 +136,11 @@ struct Frame_least_squares_energy : Face_energy_base<Frame_least_squares_energy>
     if(H != nullptr) *H = 2. * Eigen::Matrix4d::Identity();
     return R.squaredNorm();
   }
+  // its Hessian, 2 I, is positive definite: no eigen-decomposition per face and solve
+  Eigen::Matrix4d projected_hessian(const Eigen::Matrix2d&, const Face_data&) const
+  {
+    return 2. * Eigen::Matrix4d::Identity();
+  }
 };
 
 // The unknowns (entries of y) that only move wedges within `rings` rings (through shared

@@ -294,6 +294,15 @@ private:
       at = Eigen::Index(pos - reduced.innerIndexPtr());
       return true;
     };
+    // reserved at an upper bound (|N_i| |N_j| per entry): grown by doubling, the copies and the
+    // page faults of each new block were a fifth of cheese.off's layout; the unused tail of the
+    // reservation is never touched, so it costs no memory
+    auto row_length = [&N](Eigen::Index i) { return std::size_t(N.outerIndexPtr()[i + 1] - N.outerIndexPtr()[i]); };
+    std::size_t bound = 0;
+    for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
+      for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
+        if(H_pattern.innerIndexPtr()[k] >= col) bound += row_length(H_pattern.innerIndexPtr()[k]) * row_length(col);
+    plan.reserve(bound);
     for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
       for(Eigen::Index k = H_pattern.outerIndexPtr()[col]; k < H_pattern.outerIndexPtr()[col + 1]; ++k)
       {
@@ -353,6 +362,15 @@ private:
       return true;
     };
     std::vector<Plan_entry> to_M, from_M;
+    // reserved at upper bounds, as in build_plan()
+    auto row_length = [&N](Eigen::Index i) { return std::size_t(N.outerIndexPtr()[i + 1] - N.outerIndexPtr()[i]); };
+    std::size_t to_bound = 0, from_bound = 0;
+    for(Eigen::Index j = 0; j < H_index.outerSize(); ++j)
+      for(Matrix::InnerIterator it(H_index, j); it; ++it) to_bound += row_length(it.row());
+    for(Eigen::Index j = 0; j < M.outerSize(); ++j)
+      from_bound += std::size_t(M.outerIndexPtr()[j + 1] - M.outerIndexPtr()[j]) * row_length(j);
+    to_M.reserve(to_bound);
+    from_M.reserve(from_bound);
     for(Eigen::Index j = 0; j < H_index.outerSize(); ++j)
       for(Matrix::InnerIterator it(H_index, j); it; ++it)
         for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator ia(N, it.row()); ia; ++ia)
