@@ -294,9 +294,9 @@ private:
       at = Eigen::Index(pos - reduced.innerIndexPtr());
       return true;
     };
-    // reserved at an upper bound (|N_i| |N_j| per entry): grown by doubling, the copies and the
-    // page faults of each new block were a fifth of cheese.off's layout; the unused tail of the
-    // reservation is never touched, so it costs no memory
+    // reserved at an upper bound (|N_i| |N_j| per entry): grown by doubling, the copies of each
+    // new block were a tenth of cheese.off's layout; the unused tail of the reservation is never
+    // touched, so it costs no physical memory
     auto row_length = [&N](Eigen::Index i) { return std::size_t(N.outerIndexPtr()[i + 1] - N.outerIndexPtr()[i]); };
     std::size_t bound = 0;
     for(Eigen::Index col = 0; col < H_pattern.outerSize(); ++col)
